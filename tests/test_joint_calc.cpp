@@ -29,6 +29,17 @@ TEST_CASE("joint_axis_index names the coordinate axis of ±x, ±y, ±z joints an
       CHECK(one_joint(JointType::Revolute, sign * Vector3::Unit(k), rng).joint_axis_index(1) == k);
       CHECK(one_joint(JointType::Prismatic, sign * Vector3::Unit(k), rng).joint_axis_index(1) == k);
     }
+  // joint_motion_index: the coordinate of S = ±e_r, with the axis's sign.
+  for (int k = 0; k < 3; ++k) {
+    const Model revolute = one_joint(JointType::Revolute, -Vector3::Unit(k), rng);
+    const Model prismatic = one_joint(JointType::Prismatic, Vector3::Unit(k), rng);
+    CHECK(joint_motion_index(revolute, 1) == k);
+    CHECK(joint_motion_index(prismatic, 1) == 3 + k);
+    CHECK(joint_motion_column(revolute, 1, 0) == -Vector6::Unit(k));
+    CHECK(joint_motion_column(prismatic, 1, 0) == Vector6::Unit(3 + k));
+  }
+  CHECK(joint_motion_index(one_joint(JointType::Revolute, Vector3(0.0, 0.6, 0.8), rng), 1) == -1);
+  CHECK(joint_motion_index(test::branching_tree(Base::Floating), 1) == -1);
   CHECK(one_joint(JointType::Revolute, Vector3(1.0, 1e-9, 0.0), rng).joint_axis_index(1) == -1);
   CHECK(one_joint(JointType::Prismatic, Vector3(0.0, 0.6, 0.8), rng).joint_axis_index(1) == -1);
   CHECK(test::branching_tree(Base::Floating).joint_axis_index(1) == -1);

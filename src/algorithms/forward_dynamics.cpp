@@ -20,15 +20,20 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
     Transform& x = data.joint_transform[b];
     joint_transform(model, b, q.data() + model.q_index(b), x);
     data.body_placement[b].set_product(data.body_placement[p], x);
+    // Locals, each stored once.
     const Vector6 sv = joint_motion(model, b, v.data() + model.v_index(b));
-    const Vector6& vb = data.body_velocity[b] = x.act_motion_inverse(data.body_velocity[p]) + sv;
+    const Vector6 vb = x.act_motion_inverse(data.body_velocity[p]) + sv;
+    data.body_velocity[b] = vb;
     data.velocity_product[b] = cross_motion(vb, sv);
-    const Inertia& inertia = model.body_inertia(b);
-    data.articulated_inertia[b] = inertia.matrix();
-    // p^A = v ×* I v − I a_g: gravity as the force that holds the body still in the field (0, g).
-    Vector6 a_gravity = Vector6::Zero();
-    a_gravity.tail<3>().noalias() = data.body_placement[b].rotation.transpose() * g;
-    data.bias_force[b] = cross_force(vb, inertia.momentum(vb)) - inertia.momentum(a_gravity);
+    const OriginInertia& inertia = model.body_origin_inertia(b);
+    inertia.to_matrix(data.articulated_inertia[b]);
+    // p^A = v ×* I v − I a_g: gravity as the force that holds the body still in the field a_g = (0, g), whose
+    // momentum-like product is I a_g = [h × g; m g] (body coordinates).
+    const Vector3 g_body = data.body_placement[b].rotation.transpose() * g;
+    Vector6 pa = cross_force(vb, inertia.momentum(vb));
+    pa.head<3>() -= inertia.first_moment.cross(g_body);
+    pa.tail<3>() -= inertia.mass * g_body;
+    data.bias_force[b] = pa;
   }
 
   // Pass 2, leaves to root: U = I^A S, D = Sᵀ U, u = τ − Sᵀ p^A, and the articulated inertia passed to the parent.
@@ -51,21 +56,25 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
       }
       continue;
     }
+    // U = I^A S: for S = ±e_r, a signed column of I^A.
     const Vector6 s = joint_motion_column(model, b, 0);
-    const Vector6 u_col = ia * s;
+    const int r = joint_motion_index(model, b);
+    const Vector6 u_col = r >= 0 ? Vector6(s[r] * ia.col(r)) : Vector6(ia * s);
     data.aba_u.col(iv) = u_col;
-    const double d = s.dot(u_col);
+    const double d = r >= 0 ? s[r] * u_col[r] : s.dot(u_col);
     // D = 0 when the joint moves no mass or inertia (a massless leaf link): M(q) is singular.
     if (!(d > 0.0))
       throw SolverError("aba: joint '" + model.joint_name(b) + "' moves no mass or inertia, so M(q) is singular");
     data.aba_dinv[b](0, 0) = 1.0 / d;
-    const double u = tau[iv] - s.dot(pa);
+    const double u = tau[iv] - (r >= 0 ? s[r] * pa[r] : s.dot(pa));
     data.aba_u_force[iv] = u;
     if (p > 0) {
       // I^a = I^A − U Uᵀ / D, p^a = p^A + I^a c + U u / D (RBDA Eq. 7.43–7.44 in Table 7.1).
-      const Matrix6 ia_child = ia - (u_col / d) * u_col.transpose();
-      const Vector6 pa_child = pa + ia_child * data.velocity_product[b] + u_col * (u / d);
-      data.articulated_inertia[p] += data.joint_transform[b].act_inertia(ia_child);
+      Matrix6 ia_child = ia;
+      ia_child.noalias() -= (u_col / d) * u_col.transpose();
+      Vector6 pa_child = pa + u_col * (u / d);
+      pa_child.noalias() += ia_child * data.velocity_product[b];
+      data.joint_transform[b].add_act_inertia(ia_child, data.articulated_inertia[p]);
       data.bias_force[p] += data.joint_transform[b].act_force(pa_child);
     }
   }
@@ -74,15 +83,16 @@ const VectorX& aba(const Model& model, Data& data, ConstVectorRef q, ConstVector
   VectorX& ddq = data.ddq;
   for (int b = 1; b < nb; ++b) {
     const int iv = model.v_index(b);
-    const Vector6 a_prime =
+    Vector6 a_body =
         data.joint_transform[b].act_motion_inverse(data.body_acceleration[model.parent(b)]) + data.velocity_product[b];
     if (model.joint_type(b) == JointType::Floating) {
-      ddq.segment<6>(iv) = data.aba_dinv[b] * (data.aba_u_force.segment<6>(iv) - data.aba_u.middleCols<6>(iv).transpose() * a_prime);
-      data.body_acceleration[b] = a_prime + ddq.segment<6>(iv);
+      ddq.segment<6>(iv) = data.aba_dinv[b] * (data.aba_u_force.segment<6>(iv) - data.aba_u.middleCols<6>(iv).transpose() * a_body);
+      a_body += ddq.segment<6>(iv);
     } else {
-      ddq[iv] = data.aba_dinv[b](0, 0) * (data.aba_u_force[iv] - data.aba_u.col(iv).dot(a_prime));
-      data.body_acceleration[b] = a_prime + joint_motion_column(model, b, 0) * ddq[iv];
+      ddq[iv] = data.aba_dinv[b](0, 0) * (data.aba_u_force[iv] - data.aba_u.col(iv).dot(a_body));
+      a_body += joint_motion_column(model, b, 0) * ddq[iv];
     }
+    data.body_acceleration[b] = a_body;
   }
   return ddq;
 }

@@ -18,20 +18,22 @@ void newton_euler(const Model& model, Data& data, const double* q, const double*
     joint_transform(model, b, q + model.q_index(b), x);
     data.body_placement[b].set_product(data.body_placement[p], x);
     const Inertia& inertia = model.body_inertia(b);
+    // Twist and acceleration as locals, stored once (RBDA Eq. 5.7–5.8 with c_J = 0).
+    Vector6 vb = Vector6::Zero();
+    Vector6 ab = x.act_motion_inverse(data.body_acceleration[p]);
     if (v) {
       const Vector6 sv = joint_motion(model, b, v + iv);
-      data.body_velocity[b] = x.act_motion_inverse(data.body_velocity[p]) + sv;
-      data.body_acceleration[b] = x.act_motion_inverse(data.body_acceleration[p]) + cross_motion(data.body_velocity[b], sv);
-    } else {
-      data.body_velocity[b].setZero();
-      data.body_acceleration[b] = x.act_motion_inverse(data.body_acceleration[p]);
+      vb = x.act_motion_inverse(data.body_velocity[p]) + sv;
+      ab += cross_motion(vb, sv);
     }
-    if (a) data.body_acceleration[b] += joint_motion(model, b, a + iv);
+    if (a) ab += joint_motion(model, b, a + iv);
+    data.body_velocity[b] = vb;
+    data.body_acceleration[b] = ab;
     // f = I (a − a_g) + v ×* I v, with the gravity field a_g = (0, g) seen in body coordinates.
-    Vector6 a_total = data.body_acceleration[b];
-    a_total.tail<3>().noalias() -= data.body_placement[b].rotation.transpose() * g;
-    data.body_force[b] = inertia.momentum(a_total);
-    if (v) data.body_force[b] += cross_force(data.body_velocity[b], inertia.momentum(data.body_velocity[b]));
+    ab.tail<3>().noalias() -= data.body_placement[b].rotation.transpose() * g;
+    Vector6 f = inertia.momentum(ab);
+    if (v) f += cross_force(vb, inertia.momentum(vb));
+    data.body_force[b] = f;
   }
   // Backward pass: τ_b = Sᵀ f_b, f_parent += parentX_b* f_b (RBDA Eq. 5.10–5.11).
   for (int b = model.nbodies() - 1; b >= 1; --b) {

@@ -12,22 +12,48 @@ Transform Transform::from_rpy(const Vector3& rpy, const Vector3& p) {
   return Transform(r, p);
 }
 
-Matrix6 Transform::act_inertia(const Matrix6& in) const {
-  // Rotate each 3×3 block: B_ij = R A_ij Rᵀ.
-  const Matrix3& r = rotation;
-  const Matrix3 b11 = r * in.topLeftCorner<3, 3>() * r.transpose();
-  const Matrix3 b12 = r * in.topRightCorner<3, 3>() * r.transpose();
-  const Matrix3 b22 = r * in.bottomRightCorner<3, 3>() * r.transpose();
-  // Shift to a's origin: T B Tᵀ with T = [1 p×; 0 1], using p×ᵀ = −p×.
-  const Matrix3 px = skew(translation);
-  const Matrix3 px_b22 = px * b22;
-  const Matrix3 c12 = b12 + px_b22;
-  Matrix6 out;
-  out.topLeftCorner<3, 3>() = b11 + px * b12.transpose() - b12 * px - px_b22 * px;
-  out.topRightCorner<3, 3>() = c12;
-  out.bottomLeftCorner<3, 3>() = c12.transpose();
-  out.bottomRightCorner<3, 3>() = b22;
+namespace {
+
+// R S Rᵀ for a symmetric S: T = R S, then the six distinct entries of T Rᵀ.
+Matrix3 rotate_symmetric(const Matrix3& r, const Matrix3& s) {
+  const Matrix3 t = r * s;
+  Matrix3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) out(i, j) = out(j, i) = t.row(i).dot(r.row(j));
   return out;
+}
+
+// p× M, column by column.
+Matrix3 skew_times(const Vector3& p, const Matrix3& m) {
+  Matrix3 out;
+  for (int j = 0; j < 3; ++j) out.col(j) = p.cross(m.col(j));
+  return out;
+}
+
+}  // namespace
+
+void Transform::add_act_inertia(const Matrix6& in, Matrix6& sum) const {
+  // Rotate each 3×3 block: Y_ij = R A_ij Rᵀ (Y_11 and Y_22 symmetric).
+  const Matrix3& r = rotation;
+  const Matrix3 y11 = rotate_symmetric(r, in.topLeftCorner<3, 3>());
+  const Matrix3 y12 = r * in.topRightCorner<3, 3>() * r.transpose();
+  const Matrix3 y22 = rotate_symmetric(r, in.bottomRightCorner<3, 3>());
+  // Shift to a's origin: T Y Tᵀ with T = [1 p×; 0 1], p×ᵀ = −p×:
+  //   out_22 = Y_22,  out_12 = C = Y_12 + p× Y_22,  out_11 = Y_11 + p× Y_21 − C p×   (symmetric).
+  const Vector3& p = translation;
+  const Matrix3 c = y12 + skew_times(p, y22);
+  const Matrix3 p_y21 = skew_times(p, y12.transpose());
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      // (C p×)_ij = (C.row(i) × p)_j.
+      const double c_px = c(i, (j + 1) % 3) * p[(j + 2) % 3] - c(i, (j + 2) % 3) * p[(j + 1) % 3];
+      const double e = y11(i, j) + p_y21(i, j) - c_px;
+      sum(i, j) += e;
+      if (i != j) sum(j, i) += e;
+    }
+  sum.topRightCorner<3, 3>() += c;
+  sum.bottomLeftCorner<3, 3>() += c.transpose();
+  sum.bottomRightCorner<3, 3>() += y22;
 }
 
 Inertia Inertia::rod(double m, double l, const Vector3& axis) {

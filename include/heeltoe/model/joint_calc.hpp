@@ -37,6 +37,14 @@ inline Transform joint_transform(const Model& model, int b, const double* qb) {
   return out;
 }
 
+// For a 1-DOF joint whose S is ±e_r, a single coordinate of the 6-D vector (axis ±e_k: r = k for revolute, 3 + k
+// for prismatic): r, with the sign joint_axis(b)[k]. Otherwise (any other axis, a floating base) −1.
+inline int joint_motion_index(const Model& model, int b) {
+  const int k = model.joint_axis_index(b);
+  if (k < 0) return -1;
+  return model.joint_type(b) == JointType::Prismatic ? 3 + k : k;
+}
+
 // S q̇ (6): the joint's contribution to the body twist, body coordinates.
 inline Vector6 joint_motion(const Model& model, int b, const double* vb) {
   Vector6 m = Vector6::Zero();

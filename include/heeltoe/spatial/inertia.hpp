@@ -67,6 +67,15 @@ struct OriginInertia {
     return *this;
   }
 
+  // The 6×6 matrix about the origin (RBDA Eq. 2.63), written into `out`.
+  void to_matrix(Matrix6& out) const {
+    const Matrix3 hx = skew(first_moment);
+    out.topLeftCorner<3, 3>() = rotational;
+    out.topRightCorner<3, 3>() = hx;
+    out.bottomLeftCorner<3, 3>() = -hx;
+    out.bottomRightCorner<3, 3>() = mass * Matrix3::Identity();
+  }
+
   // h = I v = [I_O ω + h × v_O; m v_O − h × ω] (RBDA Eq. 2.63 applied).
   Vector6 momentum(const Vector6& v) const {
     Vector6 out;

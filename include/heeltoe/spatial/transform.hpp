@@ -87,7 +87,14 @@ struct Transform {
 
   // A symmetric 6×6 inertia-like matrix (rigid or articulated) in b's coordinates, expressed in a's:
   // I_a = aXb* I_b bXa (RBDA Eq. 2.66), computed blockwise without forming 6×6 products.
-  Matrix6 act_inertia(const Matrix6& inertia_b) const;
+  Matrix6 act_inertia(const Matrix6& inertia_b) const {
+    Matrix6 out = Matrix6::Zero();
+    add_act_inertia(inertia_b, out);
+    return out;
+  }
+  // sum_a += aXb* I_b bXa, in place (the articulated-body algorithm's hand-over to the parent, RBDA Eq. 7.43).
+  // I_b must be symmetric: the diagonal blocks are computed as upper triangles and mirrored.
+  void add_act_inertia(const Matrix6& inertia_b, Matrix6& sum_a) const;
 };
 
 // Motion vector m moved by the transform (R, p), for callers that hold R and p apart (RBDA Eq. 2.24).
