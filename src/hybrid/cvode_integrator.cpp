@@ -115,7 +115,7 @@ SimulationResult simulate_cvode(HybridSystem& system, double t0, const std::vect
   detail::EventHandling events(system, options, result);
   auto finish = [&](double t) {
     result.state = x;
-    if (result.reason == StopReason::EndTime) result.time = t;
+    if (result.reason == StopReason::EndTime) events.stop(StopReason::EndTime, t, "");
     events.sample(result.time, x, SampleKind::End);
     return result;
   };
@@ -191,7 +191,8 @@ SimulationResult simulate_cvode(HybridSystem& system, double t0, const std::vect
         events.stop(StopReason::SystemError, t, ctx.error);
       } else {
         events.stop(StopReason::IntegratorFailure, t,
-                    std::string(CVodeGetReturnFlagName(flag)) + (ctx.cvode_message.empty() ? "" : " (" + ctx.cvode_message + ")"));
+                    std::string(CVodeGetReturnFlagName(flag)) +
+                        (ctx.cvode_message.empty() ? "" : " (" + ctx.cvode_message + ")"));
       }
       return finish(t);
     }

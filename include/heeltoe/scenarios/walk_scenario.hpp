@@ -59,7 +59,7 @@ struct WalkScenario {
   // Controller.
   ControllerKind controller = ControllerKind::Puppet;
   PuppetParameters puppet;
-  WalkingFeedbackParameters feedback;              // ControllerKind::Feedback only
+  WalkingFeedbackParameters feedback;              // used by ControllerKind::Feedback ([feedback] section)
 
   // Run.
   double start_time = 0.0;                         // s

@@ -5,11 +5,11 @@
 //   - the ContactModes of the ContactSet (each foot: its sole and the sole's heel and toe points);
 //   - the roles: which leg is the rear (stance) foot of the phase table (walking_phase.hpp), which leg the
 //     controller treats as support and the phase origin T of the puppet input (Eq. 26);
-//   - the ground region each contact is in (friction and height are read from it).
-// The phase name (I … IV or descriptive) is derived from the modes and roles, never stored.
+// The phase name (I … IV or descriptive) is derived from the modes and roles, never stored. Friction and height come
+// from the ground region under each contact; a sliding contact's guards include the next region edge it slides to.
 //
-// Right-hand side: τ from the controller (puppet, puppet with feedback, or none), then q̈ from the bordered KKT system of Eq. 13/17 (ConstrainedDynamics)
-// with Baumgarte drift control. It tests no threshold and does not allocate.
+// Right-hand side: τ from the controller (puppet, puppet with feedback, or none), then q̈ from the bordered KKT
+// system of Eq. 13/17 (ConstrainedDynamics) with Baumgarte drift control. It tests no threshold, does not allocate.
 //
 // Guards of a mode, generated from the modes (each > 0 while the mode holds, falling):
 //   contact point in the air     its height above the ground           "z6 <= 0" (front heel), "q_e <= 0" (front
@@ -127,13 +127,16 @@ class Walker : public HybridSystem {
   void solve(double t, const double* x);
   // The controller's torque at (t, q_, v_) for contact modes `modes` (nv).
   void controller_torque(double t, const ContactModes& modes, Eigen::Ref<VectorX> tau);
-  // Modes consistent at acceleration level among `candidates` at (q_, v_), with the controller's torque per trial.
-  ModeSelection select_modes(double t, const ContactModes& proposed, const std::vector<int>& candidates);
+  // Modes consistent at acceleration level among `candidates` at (q_, v_), with the controller's torque per trial;
+  // best_effort: the least-violating assignment when none is consistent (ModeSelection::relaxed).
+  ModeSelection select_modes(double t, const ContactModes& proposed, const std::vector<int>& candidates,
+                             bool best_effort = false);
   void build_guards();
   FootState foot(int leg) const { return foot_state(modes_, sole_[leg], heel_[leg], toe_[leg]); }
   int leg_of_contact(int contact) const;
-  // Contacts of the feet that touch the ground at the current data (gap and approach velocity below tolerance).
-  std::vector<int> touching_contacts() const;
+  // Contacts of the feet that touch the ground at the current data (gap and normal velocity below tolerance; the
+  // `closing` points whose gap guard fired count whatever their velocity).
+  std::vector<int> touching_contacts(const std::vector<int>& closing = {}) const;
   void update_roles(double t);
   // Forces and motions of a proposed assignment, for the message of a failed mode selection.
   std::string diagnose(double t, const ContactModes& proposed, const std::vector<int>& candidates);
