@@ -1,12 +1,14 @@
 // heeltoe beside Pinocchio: RNEA, CRBA, ABA and a foot frame's Jacobian on the same random states, in one process.
 //
-//   heeltoe_bench <manifest> [--states N] [--repetitions R] [--batch-ms T] [--profile ALGORITHM]
+//   heeltoe_bench <manifest> [--states N] [--rounds R] [--batch-ms T] [--profile ALGORITHM]
 //
 // The manifest (written by bench/prepare_models.py) lists `<label> <base> <urdf> <pinocchio archive> <frame>` per
 // line. heeltoe loads the URDF itself; Pinocchio loads the text archive its own URDF parser produced. Before timing,
 // every output of both libraries is compared on every state (1e-9 relative to the largest entry); a mismatch stops
-// the run with a non-zero exit. Then each call is timed in batches of about T ms over the N states, alternating
-// heeltoe and Pinocchio batch by batch, R times; the table shows the median ns per call of each and their ratio.
+// the run with a non-zero exit. Timing goes in rounds: each round times every cell of the table once, a batch of
+// about T ms of heeltoe's call over the N states, then the same number of Pinocchio's calls. A cell's time is the
+// median over the R rounds, and its ratio the median of the R paired ratios (heeltoe's batch over the Pinocchio
+// batch timed right after it), so that a slow spell of the machine falls on both libraries and on every cell alike.
 // Time is the thread's CPU time, so that a batch preempted by another process is not charged for the wait.
 // --profile rnea|crba|aba|jacobian runs only heeltoe's call, about 2 s per model, for a sampling profiler (perf).
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -39,7 +42,7 @@ struct Entry {
 struct Options {
   std::string manifest;
   int states = 32;
-  int repetitions = 31;
+  int rounds = 31;
   double batch_ms = 5.0;
   std::string profile;   // run only this heeltoe call, for a profiler
 };
@@ -151,26 +154,28 @@ double median(std::vector<double> x) {
   return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
-struct Row {
+using Call = std::function<double(const State&)>;
+
+// One cell of the table: a heeltoe call and the Pinocchio call it is compared with, on one model's states.
+struct Cell {
   std::string model, algorithm;
-  double heeltoe_ns, pinocchio_ns;
+  const std::vector<State>* states;
+  Call heeltoe, pinocchio;
+  long calls = 0;                          // per batch
+  std::vector<double> heeltoe_ns, pinocchio_ns, ratio;
 };
 
-// Times both calls, batch against batch, and returns the medians.
-Row time_pair(const std::string& model, const std::string& algorithm, const Options& opt,
-              const std::vector<State>& states, const std::function<double(const State&)>& heeltoe_call,
-              const std::function<double(const State&)>& pinocchio_call) {
-  // Batch size from a short calibration run of heeltoe's call.
-  const double probe = batch_ns(heeltoe_call, states, 2000);
-  const long calls = std::max<long>(states.size(), static_cast<long>(opt.batch_ms * 1e6 / probe));
-  batch_ns(pinocchio_call, states, calls / 4);  // warm-up
-  std::vector<double> h, p;
-  for (int r = 0; r < opt.repetitions; ++r) {
-    h.push_back(batch_ns(heeltoe_call, states, calls));
-    p.push_back(batch_ns(pinocchio_call, states, calls));
-  }
-  return {model, algorithm, median(h), median(p)};
-}
+// One model, both libraries, its states; kept alive for all rounds.
+struct Case {
+  Entry entry;
+  heeltoe::Model model;
+  heeltoe::Data data;
+  bench::PinocchioPeer peer;
+  int frame;
+  std::vector<State> states;
+  Case(const Entry& e, heeltoe::Model m)
+      : entry(e), model(std::move(m)), data(model), peer(e.archive, e.frame), frame(model.frame_index(e.frame)) {}
+};
 
 std::vector<Entry> read_manifest(const std::string& path) {
   std::ifstream in(path);
@@ -194,16 +199,16 @@ Options parse_options(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--states") opt.states = std::stoi(value());
-    else if (arg == "--repetitions") opt.repetitions = std::stoi(value());
+    else if (arg == "--rounds") opt.rounds = std::stoi(value());
     else if (arg == "--batch-ms") opt.batch_ms = std::stod(value());
     else if (arg == "--profile") opt.profile = value();
     else if (arg == "--help" || arg == "-h") {
-      std::cout << "usage: heeltoe_bench <manifest> [--states N] [--repetitions R] [--batch-ms T] [--profile ALG]\n";
+      std::cout << "usage: heeltoe_bench <manifest> [--states N] [--rounds R] [--batch-ms T] [--profile ALG]\n";
       std::exit(0);
     } else if (opt.manifest.empty()) opt.manifest = arg;
     else throw std::runtime_error("unexpected argument " + arg);
   }
-  if (opt.manifest.empty()) throw std::runtime_error("usage: heeltoe_bench <manifest> [--states N] [--repetitions R]");
+  if (opt.manifest.empty()) throw std::runtime_error("usage: heeltoe_bench <manifest> [--states N] [--rounds R] [--batch-ms T] [--profile ALG]");
   return opt;
 }
 
@@ -211,13 +216,16 @@ Options parse_options(int argc, char** argv) {
 
 int main(int argc, char** argv) try {
   const Options opt = parse_options(argc, argv);
-  std::vector<Row> rows;
+  std::vector<std::unique_ptr<Case>> cases;
+  std::vector<Cell> cells;
   for (const Entry& e : read_manifest(opt.manifest)) {
-    const heeltoe::Model model = heeltoe::load_urdf(e.urdf, parse_base(e.base));
-    heeltoe::Data data(model);
-    bench::PinocchioPeer peer(e.archive, e.frame);
+    cases.push_back(std::make_unique<Case>(e, heeltoe::load_urdf(e.urdf, parse_base(e.base))));
+    Case& c = *cases.back();
+    const heeltoe::Model& model = c.model;
+    heeltoe::Data& data = c.data;
+    bench::PinocchioPeer& peer = c.peer;
+    const int frame = c.frame;
     const Layout layout(model, peer);
-    const int frame = model.frame_index(e.frame);
     const std::string name = e.label + " (" + std::to_string(model.nv()) + ")";
     std::cerr << e.label << ": nq " << model.nq() << ", nv " << model.nv() << ", Pinocchio joints: "
               << peer.type_summary() << ", frame " << e.frame << "\n";
@@ -230,7 +238,8 @@ int main(int argc, char** argv) try {
       for (int i = 0; i < n; ++i) x[i] = scale * unit(rng);
       return x;
     };
-    std::vector<State> states(opt.states);
+    std::vector<State>& states = c.states;
+    states.resize(opt.states);
     for (State& s : states) {
       s.q = heeltoe::random_configuration(model, rng);
       s.v = random_vector(model.nv(), 2.0);
@@ -265,47 +274,63 @@ int main(int argc, char** argv) try {
     }
 
     // The calls timed. Each returns one entry of its result so that nothing is optimised away.
-    const std::function<double(const State&)> heeltoe_rnea = [&](const State& s) {
-      return heeltoe::rnea(model, data, s.q, s.v, s.a)[0];
-    };
-    const std::function<double(const State&)> heeltoe_crba = [&](const State& s) {
-      return heeltoe::crba(model, data, s.q)(0, 0);
-    };
-    const std::function<double(const State&)> heeltoe_aba = [&](const State& s) {
-      return heeltoe::aba(model, data, s.q, s.v, s.tau)[0];
-    };
-    const std::function<double(const State&)> heeltoe_jacobian = [&](const State& s) {
+    const Call heeltoe_rnea = [&model, &data](const State& s) { return heeltoe::rnea(model, data, s.q, s.v, s.a)[0]; };
+    const Call heeltoe_crba = [&model, &data](const State& s) { return heeltoe::crba(model, data, s.q)(0, 0); };
+    const Call heeltoe_aba = [&model, &data](const State& s) { return heeltoe::aba(model, data, s.q, s.v, s.tau)[0]; };
+    const Call heeltoe_jacobian = [&model, &data, frame](const State& s) {
       return heeltoe::frame_jacobian(model, data, s.q, frame)(2, 0);
     };
     if (!opt.profile.empty()) {
-      const auto& call = opt.profile == "rnea" ? heeltoe_rnea : opt.profile == "crba" ? heeltoe_crba
+      const Call& call = opt.profile == "rnea" ? heeltoe_rnea : opt.profile == "crba" ? heeltoe_crba
                          : opt.profile == "aba" ? heeltoe_aba : heeltoe_jacobian;
       const double ns = batch_ns(call, states, 2000);
       std::fprintf(stderr, "%s: profiling heeltoe %s, %.0f ns/call\n", e.label.c_str(), opt.profile.c_str(),
                    batch_ns(call, states, static_cast<long>(2e9 / ns)));
       continue;
     }
-
-    rows.push_back(time_pair(name, "rnea", opt, states, heeltoe_rnea,
-        [&](const State& s) { return peer.rnea(s.q_pin, s.v_pin, s.a_pin)[0]; }));
-    rows.push_back(time_pair(name, "crba", opt, states, heeltoe_crba,
-        [&](const State& s) { return peer.crba(s.q_pin)(0, 0); }));
-    rows.push_back(time_pair(name, "aba", opt, states, heeltoe_aba,
-        [&](const State& s) { return peer.aba(s.q_pin, s.v_pin, s.tau_pin)[0]; }));
-    rows.push_back(time_pair(name, "frame Jacobian (" + e.frame + ")", opt, states, heeltoe_jacobian,
-        [&](const State& s) { return peer.frame_jacobian(s.q_pin)(0, 0); }));
-    rows.push_back(time_pair(name, "frame Jacobian, all joints (" + e.frame + ")", opt, states, heeltoe_jacobian,
-        [&](const State& s) { return peer.frame_jacobian_all_joints(s.q_pin)(0, 0); }));
+    auto cell = [&](const std::string& algorithm, const Call& h, const Call& p) {
+      Cell x;
+      x.model = name;
+      x.algorithm = algorithm;
+      x.states = &states;
+      x.heeltoe = h;
+      x.pinocchio = p;
+      cells.push_back(std::move(x));
+    };
+    cell("rnea", heeltoe_rnea, [&peer](const State& s) { return peer.rnea(s.q_pin, s.v_pin, s.a_pin)[0]; });
+    cell("crba", heeltoe_crba, [&peer](const State& s) { return peer.crba(s.q_pin)(0, 0); });
+    cell("aba", heeltoe_aba, [&peer](const State& s) { return peer.aba(s.q_pin, s.v_pin, s.tau_pin)[0]; });
+    cell("frame Jacobian (" + e.frame + ")", heeltoe_jacobian,
+         [&peer](const State& s) { return peer.frame_jacobian(s.q_pin)(0, 0); });
+    cell("frame Jacobian, all joints (" + e.frame + ")", heeltoe_jacobian,
+         [&peer](const State& s) { return peer.frame_jacobian_all_joints(s.q_pin)(0, 0); });
   }
   if (!opt.profile.empty()) return 0;
 
+  // Batch sizes from a short calibration of heeltoe's call, and a warm-up of both.
+  for (Cell& c : cells) {
+    const double probe = batch_ns(c.heeltoe, *c.states, 2000);
+    c.calls = std::max<long>(static_cast<long>(c.states->size()), static_cast<long>(opt.batch_ms * 1e6 / probe));
+    batch_ns(c.pinocchio, *c.states, c.calls / 4);
+  }
+  // Rounds: every cell once per round, heeltoe's batch then Pinocchio's.
+  for (int r = 0; r < opt.rounds; ++r)
+    for (Cell& c : cells) {
+      const double h = batch_ns(c.heeltoe, *c.states, c.calls);
+      const double p = batch_ns(c.pinocchio, *c.states, c.calls);
+      c.heeltoe_ns.push_back(h);
+      c.pinocchio_ns.push_back(p);
+      c.ratio.push_back(h / p);
+    }
+
   std::printf("| model (nv) | algorithm | heeltoe ns/call | Pinocchio ns/call | ratio heeltoe/Pinocchio |\n");
   std::printf("| --- | --- | ---: | ---: | ---: |\n");
-  for (const Row& r : rows)
-    std::printf("| %s | %s | %.0f | %.0f | %.2f |\n", r.model.c_str(), r.algorithm.c_str(), r.heeltoe_ns,
-                r.pinocchio_ns, r.heeltoe_ns / r.pinocchio_ns);
-  std::printf("\nthread CPU time, median of %d batches of about %.0f ms each per cell, %d random states per model\n",
-              opt.repetitions, opt.batch_ms, opt.states);
+  for (const Cell& c : cells)
+    std::printf("| %s | %s | %.0f | %.0f | %.2f |\n", c.model.c_str(), c.algorithm.c_str(), median(c.heeltoe_ns),
+                median(c.pinocchio_ns), median(c.ratio));
+  std::printf("\nthread CPU time per call, median of %d rounds (one batch of about %.0f ms per library and cell per "
+              "round); ratio: median of the paired ratios; %d random states per model\n",
+              opt.rounds, opt.batch_ms, opt.states);
   return 0;
 } catch (const std::exception& ex) {
   std::cerr << "heeltoe_bench: " << ex.what() << "\n";

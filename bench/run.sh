@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # heeltoe beside Pinocchio: sets up the Python environment, builds the benchmark, runs it pinned to one core.
 #
-#   bench/run.sh [--states N] [--repetitions R] [--batch-ms T]
+#   bench/run.sh [--states N] [--rounds R] [--batch-ms T]
 #
 # Environment: HEELTOE_BENCH_BUILD (build folder, default <repo>/build-bench), BENCH_CPU (core to pin to, default
 # the last one), JOBS (parallel compile jobs, default 2). The first build compiles one header-only Pinocchio

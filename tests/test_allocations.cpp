@@ -23,8 +23,10 @@ TEST_CASE("the allocation counter sees heap allocations inside the library", "[a
 
 TEST_CASE("algorithms do not allocate once Data exists", "[allocations]") {
   REQUIRE(test::AllocationCounter::available());
+  // Both trees: arbitrary joint axes, and axes along ±x, ±y, ±z (the algorithms' cheap paths).
+  for (bool aligned : {false, true})
   for (Base base : test::all_bases) {
-    const Model model = test::branching_tree(base);
+    const Model model = aligned ? test::axis_aligned_tree(base) : test::branching_tree(base);
     Data data(model);
     std::mt19937 rng(91);
     const VectorX q = random_configuration(model, rng);
@@ -35,7 +37,7 @@ TEST_CASE("algorithms do not allocate once Data exists", "[allocations]") {
     Matrix3X point_jac(3, model.nv());
     const int frame = model.frame_index("toe"), body = model.frame(frame).body;
     const Vector3 point(0.1, -0.2, 0.05);
-    INFO(test::base_name(base) << " base");
+    INFO(test::base_name(base) << " base, " << (aligned ? "axis-aligned" : "arbitrary") << " joint axes");
     CHECK(allocations_in([&] { rnea(model, data, q, v, a); }) == 0);
     CHECK(allocations_in([&] { crba(model, data, q); }) == 0);
     CHECK(allocations_in([&] { aba(model, data, q, v, tau); }) == 0);
