@@ -56,6 +56,12 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
   double fallback_violation = 0.0;
   ContactModes fallback;
   std::vector<int> choice(groups.size(), 0);
+  // The next assignment in the enumeration (odometer order); false after the last.
+  auto next_assignment = [&]() {
+    size_t g = 0;
+    while (g < groups.size() && ++choice[g] == static_cast<int>(groups[g].options.size())) choice[g++] = 0;
+    return g < groups.size();
+  };
   for (;;) {
     ++best.assignments_tried;
     ContactModes modes = proposed;
@@ -63,6 +69,11 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
       if (member[i]) modes[i] = ContactState::off();
     for (size_t g = 0; g < groups.size(); ++g)
       for (const auto& [contact, state] : groups[g].options[choice[g]].active) modes[contact] = state;
+    // The caller's rule first: an assignment it rules out is neither solved nor a fallback.
+    if (options.allowed && !options.allowed(modes)) {
+      if (!next_assignment()) break;
+      continue;
+    }
     bool admissible = true, singular = false;
     VectorX ddq, tau = VectorX::Zero(model.nv());
     try {
@@ -146,9 +157,7 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
       best_sticking = sticking;
       best_agreement = agreement;
     }
-    size_t g = 0;
-    while (g < groups.size() && ++choice[g] == static_cast<int>(groups[g].options.size())) choice[g++] = 0;
-    if (g == groups.size()) break;
+    if (!next_assignment()) break;
   }
   if (!best.found && options.best_effort && have_fallback) {
     best.modes = fallback;

@@ -64,6 +64,13 @@ Matrix3 pitch_rotation(double pitch) {
   return Eigen::AngleAxisd(pitch, Vector3::UnitY()).toRotationMatrix();
 }
 
+// Same modes and slip directions (sticking anchors aside).
+bool same_modes(const ContactModes& a, const ContactModes& b) {
+  for (std::size_t c = 0; c < a.size(); ++c)
+    if (a[c].mode != b[c].mode || a[c].slip_direction != b[c].slip_direction) return false;
+  return true;
+}
+
 std::string join(const std::vector<std::string>& parts, const char* separator) {
   std::string out;
   for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
@@ -110,6 +117,7 @@ Walker::Walker(const WalkScenario& scenario) : scenario_(scenario) {
   v_ = VectorX::Zero(nv_);
   tau_ = VectorX::Zero(nv_);
   modes_ = contacts_.all_off();
+  sensed_ = modes_;
 }
 
 Walker::~Walker() = default;
@@ -157,7 +165,8 @@ std::vector<double> Walker::initial_state() {
                              : s.stance_contact == StanceContact::Toe ? toe_[stance] : heel_[stance];
   proposed[stance_contact] = ContactState::sticking(0.0);
   anchor_sticking_contacts(*model_, *data_, contacts_, proposed, q_);
-  modes_ = proposed;
+  modes_ = sensed_ = proposed;
+  sensing_ = false;
   project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
   rear_ = support_ = stance;
   phase_origin_ = s.start_time;
@@ -171,7 +180,7 @@ std::vector<double> Walker::initial_state() {
   if (!selection.found)
     throw SolverError(s.source + ": no consistent contact modes at the initial state: " +
                       diagnose(s.start_time, proposed, touching_contacts()));
-  modes_ = selection.modes;
+  modes_ = sensed_ = selection.modes;
   project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
   for (int i = 0; i < nv_; ++i) {
     x[i] = q_[i];
@@ -188,7 +197,7 @@ void Walker::solve(double t, const double* x) {
     v_[i] = x[nv_ + i];
   }
   // τ from the controller (Eq. 25–27, with or without feedback), then q̈ and the contact forces (Eq. 13/17).
-  controller_torque(t, modes_, tau_);
+  controller_torque(t, sensed_, tau_);
   dynamics_->solve(*data_, q_, v_, tau_, modes_, ground_, drift_);
   ++solves_;
 }
@@ -209,14 +218,16 @@ void Walker::controller_torque(double t, const ContactModes& modes, Eigen::Ref<V
 }
 
 ModeSelection Walker::select_modes(double t, const ContactModes& proposed, const std::vector<int>& candidates,
-                                   bool best_effort) {
-  // The controller's torque for each trial assignment (a feedback controller switches with the modes).
+                                   bool best_effort, ControllerView view, const ModeRule& allowed) {
+  // The controller's torque for each trial assignment (a feedback controller switches with the modes), or for the
+  // modes it has sensed.
   ModeSelectionOptions options;
   options.drift = drift_;
   options.best_effort = best_effort;
+  options.allowed = allowed;
   const VectorX q = q_, v = v_;
   const ModeTorque torque = [&](const ContactModes& modes, Eigen::Ref<VectorX> tau) {
-    controller_torque(t, modes, tau);
+    controller_torque(t, view == ControllerView::Reacting ? modes : sensed_, tau);
   };
   return select_consistent_modes_with_torque(*dynamics_, *data_, q, v, torque, proposed, candidates, ground_, options);
 }
@@ -285,6 +296,7 @@ void Walker::build_guards() {
   }
   for (int i = 0; i < static_cast<int>(turnover_.size()); ++i)
     guards_.push_back({GuardKind::Turnover, i, -1, 0.0, "turnover: " + turnover_[i].frame});
+  if (sensing_) guards_.push_back({GuardKind::Sensing, -1, -1, 0.0, "the controller sees the contacts"});
 }
 
 void Walker::guards(double t, const double* x, double* g) {
@@ -312,6 +324,7 @@ void Walker::guards(double t, const double* x, double* g) {
         g[i] = point_gap(*data_, p.body, p.point, ground_);
         break;
       }
+      case GuardKind::Sensing: g[i] = sense_at_ - t; break;
     }
   }
 }
@@ -342,9 +355,11 @@ std::vector<int> Walker::touching_contacts(const std::vector<int>& closing) cons
 void Walker::update_roles(double t) {
   // IV → I: the rear foot has left the ground while the front one touches it; the roles swap.
   if (foot(rear_).support == FootSupport::Air && foot(1 - rear_).support != FootSupport::Air) rear_ = 1 - rear_;
-  // The controller's support leg: the foot that became flat and sticking while the other is not (entry into IV).
+  // The controller's support leg: the foot that it sees become flat and sticking while the other is not (entry
+  // into IV).
+  auto seen = [&](int leg) { return foot_state(sensed_, sole_[leg], heel_[leg], toe_[leg]); };
   for (int leg = 0; leg < 2; ++leg) {
-    const FootState mine = foot(leg), other = foot(1 - leg);
+    const FootState mine = seen(leg), other = seen(1 - leg);
     const bool flat_sticking = mine.support == FootSupport::Flat && mine.mode == ContactMode::Sticking;
     const bool other_flat_sticking = other.support == FootSupport::Flat && other.mode == ContactMode::Sticking;
     if (flat_sticking && !other_flat_sticking && support_ != leg) {
@@ -359,8 +374,8 @@ std::string Walker::diagnose(double t, const ContactModes& proposed, const std::
   std::ostringstream out;
   out << "proposed " << contacts_.describe(proposed) << "; candidates";
   for (int c : candidates) out << " " << contacts_[c].name;
-  const ContactModes kept = modes_;
-  modes_ = proposed;
+  const ContactModes kept = modes_, kept_sensed = sensed_;
+  modes_ = sensed_ = proposed;
   std::vector<double> x(2 * nv_);
   for (int i = 0; i < nv_; ++i) {
     x[i] = q_[i];
@@ -384,6 +399,7 @@ std::string Walker::diagnose(double t, const ContactModes& proposed, const std::
     out << "; the proposal's own solve fails: " << e.what();
   }
   modes_ = kept;
+  sensed_ = kept_sensed;
   return out.str();
 }
 
@@ -407,6 +423,11 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     if (leg < 0) leg = g.leg;
     if (g.kind == GuardKind::Gap) closing.push_back(g.index);
     if (g.kind != GuardKind::RegionEdge) only_region_edges = false;
+    // The controller now sees the contacts as they are; the modes are chosen again below.
+    if (g.kind == GuardKind::Sensing) {
+      sensed_ = modes_;
+      sensing_ = false;
+    }
   }
   outcome.condition = join(names, " & ");
   for (int i = 0; i < nv_; ++i) {
@@ -449,13 +470,14 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     // Closing contacts: the impact map, releasing contacts that would pull (Eq. 20–24).
     ContactModes proposed = modes_;
     if (!closing.empty()) proposed = impact_->apply(*data_, q_, v_, modes_, closing, ground_).modes;
-    // A fired force guard decides its contact's next mode (at the crossing the old mode is admissible only up to
+    // A fired force guard proposes its contact's next mode (at the crossing the old mode is admissible only up to
     // the selection's slack, and would be chosen again): a point whose normal force ran out leaves the ground; a
     // sole whose heel (toe) force ran out stands on its toe (heel); a sticking contact whose friction margin ran
-    // out slides opposite to its sticking force; a contact whose slip stopped is offered sticking. One decision per
-    // foot, in that order of precedence, and none for a foot that an impact has just decided. Contacts decided
-    // here (all but a stopped slip) are no candidates of the selection.
-    std::vector<int> excluded, started_slipping;
+    // out slides opposite to its sticking force; a contact whose slip stopped is offered sticking. One proposal per
+    // foot, in that order of precedence, and none for a foot that an impact has just decided.
+    std::vector<int> forced;                                // contacts of the proposed feet (all but a stopped slip)
+    std::vector<int> started_slipping;                      // … of which these start to slide (either way)
+    std::vector<std::pair<int, ContactState>> crossed;      // the modes whose guard fired: never chosen again now
     for (int i = 0; i < nv_; ++i) {
       x[i] = q_[i];
       x[nv_ + i] = v_[i];
@@ -488,10 +510,11 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
         if (modes_[c].active()) active = c;
       if (active < 0) continue;
       const ContactState old = modes_[active];
+      if (lifts || heel_lifts || toe_lifts || slips) crossed.push_back({active, old});
       if (lifts || (heel_lifts && toe_lifts)) {
         // The foot leaves the ground.
         for (int c : family) proposed[c] = ContactState::off();
-        excluded.insert(excluded.end(), family, family + 3);
+        forced.insert(forced.end(), family, family + 3);
       } else if (heel_lifts || toe_lifts) {
         // The sole tips onto one end, which keeps the sole's mode (sticking, sliding, or offered sticking if its
         // slip has just stopped; sliding opposite to the sticking force if its friction ran out).
@@ -502,11 +525,11 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
           proposed[stays] = ContactState::sliding(dynamics_->force(active).tangential > 0.0 ? -1 : 1);
           started_slipping.push_back(stays);
         }
-        excluded.insert(excluded.end(), {sole_[leg], heel_lifts ? heel_[leg] : toe_[leg]});
-        if (!stops) excluded.push_back(stays);
+        forced.insert(forced.end(), {sole_[leg], heel_lifts ? heel_[leg] : toe_[leg]});
+        if (!stops) forced.push_back(stays);
       } else if (slips) {
         proposed[slipping] = ContactState::sliding(dynamics_->force(slipping).tangential > 0.0 ? -1 : 1);
-        excluded.insert(excluded.end(), family, family + 3);
+        forced.insert(forced.end(), family, family + 3);
         started_slipping.push_back(slipping);
       } else if (stops) {
         // The slip has stopped: its velocity is zero up to the root's tolerance. Make it exactly zero (the
@@ -519,20 +542,37 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     // otherwise read as an acceleration into the ground through the Baumgarte terms); for a stopped slip this also
     // makes its velocity exactly zero.
     project_to_constraints(*model_, *data_, contacts_, proposed, ground_, q_, v_);
-    std::vector<int> candidates;
-    for (int c : touching_contacts(closing))
-      if (std::find(excluded.begin(), excluded.end(), c) == excluded.end()) candidates.push_back(c);
-    // Modes consistent at acceleration level for every other touching contact.
-    ModeSelection selection = select_modes(t, proposed, candidates);
-    if (!selection.found && !started_slipping.empty()) {
-      // A contact that starts slipping slides opposite to its sticking force, unless (a controller whose torque
-      // changes with the modes) only the other direction is consistent.
-      ContactModes flipped = proposed;
-      for (int c : started_slipping) flipped[c].slip_direction = -flipped[c].slip_direction;
-      const ModeSelection other = select_modes(t, flipped, candidates);
-      if (other.found) {
-        proposed = flipped;
-        selection = other;
+    const std::vector<int> candidates = touching_contacts(closing);
+    // Two rules for the choice: the proposal (the proposed feet as proposed, a contact that starts to slide either
+    // way), then anything but a mode whose guard has just fired.
+    auto same_state = [](const ContactState& a, const ContactState& b) {
+      return a.mode == b.mode && (a.mode != ContactMode::Sliding || a.slip_direction == b.slip_direction);
+    };
+    const ModeRule as_proposed = [&](const ContactModes& m) {
+      for (int c : forced) {
+        const bool either_way = std::find(started_slipping.begin(), started_slipping.end(), c) !=
+                                started_slipping.end();
+        if (either_way ? m[c].mode != ContactMode::Sliding : !same_state(m[c], proposed[c])) return false;
+      }
+      return true;
+    };
+    const ModeRule not_crossed = [&](const ContactModes& m) {
+      for (const auto& [c, state] : crossed)
+        if (same_state(m[c], state)) return false;
+      return true;
+    };
+    // Modes consistent at acceleration level with a controller that sees them at once; failing that, with the
+    // torque of the modes the controller has seen.
+    ModeSelection selection;
+    bool latched = false;
+    for (const ControllerView view : {ControllerView::Reacting, ControllerView::Sensed}) {
+      for (const ModeRule* rule : {&as_proposed, &not_crossed}) {
+        selection = select_modes(t, proposed, candidates, false, view, *rule);
+        if (selection.found) break;
+      }
+      if (selection.found) {
+        latched = view == ControllerView::Sensed;
+        break;
       }
     }
     if (!selection.found && !candidates.empty()) {
@@ -546,12 +586,12 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
       proposed = impact.modes;
       anchor_sticking_contacts(*model_, *data_, contacts_, proposed, q_);
       project_to_constraints(*model_, *data_, contacts_, proposed, ground_, q_, v_);
-      selection = select_modes(t, proposed, candidates);
+      selection = select_modes(t, proposed, candidates, false, ControllerView::Reacting, not_crossed);
       std::ostringstream note;
       if (selection.found) {
         note << outcome.condition << " (no consistent modes: resolved by an impact)";
       } else {
-        selection = select_modes(t, proposed, candidates, true);
+        selection = select_modes(t, proposed, candidates, true, ControllerView::Reacting, not_crossed);
         if (!selection.found)
           throw SolverError("walker: no consistent contact modes at t = " + std::to_string(t) + " s after '" +
                             outcome.condition + "', neither before nor after an impact on the touching contacts: " +
@@ -566,6 +606,19 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
                         outcome.condition + "': " + diagnose(t, proposed, candidates));
     modes_ = selection.modes;
     project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
+    if (!latched) {
+      // The controller sees the modes at once.
+      sensed_ = modes_;
+      sensing_ = false;
+    } else if (!same_modes(sensed_, modes_)) {
+      // It sees them sensing_delay later (or at the time already set, if its view was already stale).
+      if (!sensing_) sense_at_ = t + scenario_.sensing_delay;
+      sensing_ = true;
+      std::ostringstream note;
+      note << outcome.condition << " (the controller sees it at t = " << sense_at_ << " s)";
+      outcome.condition = note.str();
+      event.condition = outcome.condition;
+    }
     update_roles(t);
   }
   for (int i = 0; i < nv_; ++i) {

@@ -30,6 +30,9 @@ struct ModeSelectionOptions {
   // none, with relaxed = true. Violations are summed in newtons: forces as they are, slip and approach velocities
   // times m g / (1 m/s), accelerations times the total mass.
   bool best_effort = false;
+  // If set, only assignments for which it returns true are considered (a caller's rule, e.g. "not the mode whose
+  // guard has just fired").
+  std::function<bool(const ContactModes& modes)> allowed;
   DriftControl drift;                 // used by the trial solves
 };
 

@@ -20,6 +20,7 @@
 //   sliding contact              slip velocity times its direction s ẋ  "slip stops" (front foot), "<c> slip stops"
 //   sliding contact (regions)    distance to the next ground region in its slip direction
 //   turnover frame               its height above the ground            "turnover: <frame>"
+//   controller's view stale      time left until it sees the contacts  "the controller sees the contacts"
 // Resets (reset()): project the state onto the old mode's constraints; a turnover stops the run; closing contacts
 // go through the impact map (Eq. 20–24, with complementarity: contacts that would pull are released); then the
 // modes of every contact touching the ground are chosen consistent at acceleration level (select_consistent_modes:
@@ -27,8 +28,17 @@
 // constraints; the rear and front roles swap when the rear foot has left the ground while the front foot touches
 // it (IV → I); the controller's support leg and T change when a foot becomes flat and sticking while the other
 // is not (the entry into IV); the event is logged.
+//
+// The controller's view. A feedback controller's torque depends on the contact modes it sees (the sensed modes).
+// At a reset the walker first looks for modes consistent with a controller that sees them at once (its torque
+// evaluated for each trial). A controller that switches with the modes can make every choice contradict itself
+// (a landing press that lifts the foot it presses); then the controller goes on with the modes it saw, the modes
+// are chosen consistent with that fixed torque (a purely mechanical choice), and the controller sees the new modes
+// sensing_delay later, at an event of its own, where the choice is made again. The controller's phase (support leg,
+// T) follows its view.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,6 +105,8 @@ class Walker : public HybridSystem {
   int support_leg() const { return support_; }
   double phase_origin() const { return phase_origin_; }
   const ContactModes& modes() const { return modes_; }
+  // The contact modes the controller acts on (equal to modes() except during a sensing delay).
+  const ContactModes& sensed_modes() const { return sensed_; }
 
   // Everything for one CSV row at (t, x) in the current mode (solves the dynamics once).
   WalkSample sample(double t, const double* x);
@@ -114,7 +126,7 @@ class Walker : public HybridSystem {
   int toe_contact(int leg) const { return toe_[leg]; }
 
  private:
-  enum class GuardKind { Gap, HeelForce, ToeForce, NormalForce, FrictionMargin, Slip, RegionEdge, Turnover };
+  enum class GuardKind { Gap, HeelForce, ToeForce, NormalForce, FrictionMargin, Slip, RegionEdge, Turnover, Sensing };
   struct Guard {
     GuardKind kind;
     int index = -1;       // contact (or turnover point) index
@@ -127,10 +139,15 @@ class Walker : public HybridSystem {
   void solve(double t, const double* x);
   // The controller's torque at (t, q_, v_) for contact modes `modes` (nv).
   void controller_torque(double t, const ContactModes& modes, Eigen::Ref<VectorX> tau);
-  // Modes consistent at acceleration level among `candidates` at (q_, v_), with the controller's torque per trial;
+  // Modes consistent at acceleration level among `candidates` at (q_, v_). Reacting: the controller's torque for
+  // each trial (it sees the modes at once); Sensed: the torque for the sensed modes, the same for every trial.
   // best_effort: the least-violating assignment when none is consistent (ModeSelection::relaxed).
+  // allowed: only assignments it accepts (empty: all).
+  enum class ControllerView { Reacting, Sensed };
+  using ModeRule = std::function<bool(const ContactModes&)>;
   ModeSelection select_modes(double t, const ContactModes& proposed, const std::vector<int>& candidates,
-                             bool best_effort = false);
+                             bool best_effort = false, ControllerView view = ControllerView::Reacting,
+                             const ModeRule& allowed = ModeRule());
   void build_guards();
   FootState foot(int leg) const { return foot_state(modes_, sole_[leg], heel_[leg], toe_[leg]); }
   int leg_of_contact(int contact) const;
@@ -162,6 +179,9 @@ class Walker : public HybridSystem {
 
   // The discrete mode.
   ContactModes modes_;
+  ContactModes sensed_;                 // what the controller acts on
+  double sense_at_ = 0.0;               // when the controller sees modes_ (sensing_ true)
+  bool sensing_ = false;
   int rear_ = 0, support_ = 0;
   double phase_origin_ = 0.0;
   std::vector<Guard> guards_;
