@@ -101,3 +101,42 @@ TEST_CASE("mode selection evaluates a mode-dependent controller per trial assign
   CHECK(s.modes[0].mode == ContactMode::Sliding);
   CHECK(s.modes[0].slip_direction == 1);
 }
+
+TEST_CASE("a caller's rule leaves out the assignments it rejects", "[contact]") {
+  const double mass = 2.0, g = 9.8, friction = 0.5;
+  const Model model = test::point_mass(mass);
+  Data data(model);
+  ContactSet set;
+  set.add_point(model, "ball", "centre");
+  ConstrainedDynamics solver(model, set);
+  const Ground ground(0.0, friction);
+  const VectorX q = VectorX::Zero(2), v = VectorX::Zero(2);
+  VectorX tau = VectorX::Zero(2);
+  tau << 0.5 * friction * mass * g, 0.0;   // inside the cone: sticking is the admissible choice
+  ModeSelectionOptions options;
+  ModeSelection s = select_consistent_modes(solver, data, q, v, tau, set.all_off(), {0}, ground, options);
+  REQUIRE(s.found);
+  REQUIRE(s.modes[0].mode == ContactMode::Sticking);
+  // Sticking ruled out (as after its friction guard fired): no other assignment holds (sliding either way
+  // contradicts the push inside the cone, off sinks under gravity), so none is found and nothing is relaxed.
+  int rejected = 0;
+  options.allowed = [&](const ContactModes& m) {
+    if (m[0].mode == ContactMode::Sticking) {
+      ++rejected;
+      return false;
+    }
+    return true;
+  };
+  s = select_consistent_modes(solver, data, q, v, tau, set.all_off(), {0}, ground, options);
+  CHECK(rejected == 1);
+  CHECK_FALSE(s.found);
+  // Sliding back ruled out with a push out of the cone: the rule cannot make a wrong direction admissible either.
+  tau << -1.5 * friction * mass * g, 0.0;
+  options.allowed = [](const ContactModes& m) { return !(m[0].mode == ContactMode::Sliding && m[0].slip_direction < 0); };
+  s = select_consistent_modes(solver, data, q, v, tau, set.all_off(), {0}, ground, options);
+  CHECK_FALSE(s.found);
+  options.allowed = nullptr;
+  s = select_consistent_modes(solver, data, q, v, tau, set.all_off(), {0}, ground, options);
+  REQUIRE(s.found);
+  CHECK(s.modes[0].slip_direction == -1);
+}

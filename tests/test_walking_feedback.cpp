@@ -1,5 +1,6 @@
 // The walking feedback controller: no torque on the base, the stance ankle within what a flat foot can take, no
-// allocation, a standing posture held still, and the shipped scenario walking step after step through I, II, III, IV.
+// allocation, a standing posture held still, and the shipped scenario: steps through I, II, III, IV, then a slip
+// and a turnover on its slippery stretch.
 #include <catch2/catch.hpp>
 
 #include "allocation_counter.hpp"
@@ -103,20 +104,27 @@ TEST_CASE("walking feedback holds a standing posture still on one flat foot", "[
   CHECK(f.toe > 0.0);
 }
 
-TEST_CASE("the shipped feedback scenario walks step after step through I, II, III, IV", "[contact]") {
-  WalkScenario s = load_walk_scenario(std::string(HEELTOE_MODELS_DIR "/../scenarios/maeba_walk_feedback.scn"));
-  s.end_time = 12.5;
+TEST_CASE("the shipped feedback scenario walks, reaches the slippery stretch, slips and turns over", "[contact]") {
+  const WalkScenario s = load_walk_scenario(std::string(HEELTOE_MODELS_DIR "/../scenarios/maeba_walk_feedback.scn"));
+  REQUIRE(s.ground.size() == 2);
+  const double stretch = s.ground[1].x_begin;
+  REQUIRE(s.ground[1].friction < 0.1);
   WalkRunOptions options;
   options.write_files = false;
   const WalkRunResult run = run_walk(s, options);
   INFO(run.simulation.message);
   REQUIRE(run.succeeded);
-  CHECK_FALSE(run.turned_over);
-  // Between two entries into IV: I, then II, then III (each possibly followed by its primed twin or a brief
-  // impact state), then IV.
+  REQUIRE(run.turned_over);
+  // Before the first heel strike on the stretch, between two entries into IV: I, then II, then III (each possibly
+  // followed by its primed twin or a brief impact state), then IV.
   int cycles = 0;
+  double first_landing = -1.0;
   std::vector<std::string> since;
   for (const WalkEvent& e : run.events) {
+    if (e.condition.rfind("z6 <= 0", 0) == 0 && e.heel_x >= stretch) {
+      first_landing = e.time;
+      break;
+    }
     if (e.to == "IV") {
       auto at = [&](const std::string& p) {
         for (size_t i = 0; i < since.size(); ++i)
@@ -131,7 +139,14 @@ TEST_CASE("the shipped feedback scenario walks step after step through I, II, II
     }
   }
   CHECK(cycles >= 5);
-  CHECK(run.steps >= 5);
-  CHECK(run.heel_strikes >= 5);
+  REQUIRE(first_landing > 0.0);
+  // On the stretch the front foot slides forward flat for more than a second (phase III), then the robot falls.
+  double longest_slide = 0.0;
+  for (size_t i = 0; i + 1 < run.events.size(); ++i)
+    if (run.events[i].time >= first_landing && run.events[i].to == "III")
+      longest_slide = std::max(longest_slide, run.events[i + 1].time - run.events[i].time);
+  CHECK(longest_slide > 1.0);
+  CHECK(run.events.back().to == "turnover");
+  CHECK(run.events.back().time > first_landing + longest_slide);
   CHECK(run.max_position_residual < 1e-8);
 }

@@ -468,8 +468,23 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
 
   if (!only_region_edges) {
     // Closing contacts: the impact map, releasing contacts that would pull (Eq. 20–24).
+    // A closing point that arrives slower than kTouchVelocity (the root of a gap that closes at second order, or a
+    // separation of rounding size after an earlier release) lands at rest: its normal velocity is projected to
+    // zero and the selection below decides at acceleration level whether it pushes or leaves. An impact map there
+    // would release it at its own tiny separating velocity and the gap would close again at once.
     ContactModes proposed = modes_;
-    if (!closing.empty()) proposed = impact_->apply(*data_, q_, v_, modes_, closing, ground_).modes;
+    bool approaching = false;
+    forward_kinematics(*model_, *data_, q_, v_);
+    for (int c : closing)
+      if (contact_kinematics(*model_, *data_, contacts_[c], ground_).normal_velocity < -kTouchVelocity)
+        approaching = true;
+    if (approaching) {
+      proposed = impact_->apply(*data_, q_, v_, modes_, closing, ground_).modes;
+    } else if (!closing.empty()) {
+      ContactModes resting = modes_;
+      for (int c : closing) resting[c] = ContactState::sliding(1);   // its normal row only
+      project_to_constraints(*model_, *data_, contacts_, resting, ground_, q_, v_);
+    }
     // A fired force guard proposes its contact's next mode (at the crossing the old mode is admissible only up to
     // the selection's slack, and would be chosen again): a point whose normal force ran out leaves the ground; a
     // sole whose heel (toe) force ran out stands on its toe (heel); a sticking contact whose friction margin ran
