@@ -70,6 +70,8 @@ endif()
 
 if(HEELTOE_BUILD_APPS)
   add_subdirectory(apps)
+  # The walking simulator's timing program (bench/walk; docs/benchmarks.md).
+  add_subdirectory(bench/walk)
 endif()
 if(HEELTOE_BUILD_TESTS)
   enable_testing()
