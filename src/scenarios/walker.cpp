@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "heeltoe/algorithms/center_of_mass.hpp"
@@ -116,6 +117,7 @@ Walker::Walker(const WalkScenario& scenario) : scenario_(scenario) {
   q_ = VectorX::Zero(nq_);
   v_ = VectorX::Zero(nv_);
   tau_ = VectorX::Zero(nv_);
+  solved_x_.assign(2 * nv_, 0.0);
   modes_ = contacts_.all_off();
   sensed_ = modes_;
 }
@@ -124,6 +126,7 @@ Walker::~Walker() = default;
 
 std::vector<double> Walker::initial_state() {
   const WalkScenario& s = scenario_;
+  solved_ = solved_kinematics_ = false;
   // Joint angles and rates by name.
   q_.setZero();
   v_.setZero();
@@ -202,6 +205,17 @@ void Walker::solve(double t, const double* x) {
   ++solves_;
 }
 
+void Walker::solve_once(double t, const double* x, bool kinematics) {
+  if (solved_ && (solved_kinematics_ || !kinematics) && std::memcmp(&t, &solved_t_, sizeof t) == 0 &&
+      std::memcmp(x, solved_x_.data(), sizeof(double) * solved_x_.size()) == 0)
+    return;
+  solved_ = solved_kinematics_ = false;
+  solve(t, x);
+  solved_t_ = t;
+  std::memcpy(solved_x_.data(), x, sizeof(double) * solved_x_.size());
+  solved_ = solved_kinematics_ = true;
+}
+
 void Walker::controller_torque(double t, const ContactModes& modes, Eigen::Ref<VectorX> tau) {
   if (feedback_) {
     GaitContext context;
@@ -233,7 +247,7 @@ ModeSelection Walker::select_modes(double t, const ContactModes& proposed, const
 }
 
 void Walker::derivative(double t, const double* x, double* xdot) {
-  solve(t, x);
+  solve_once(t, x, false);
   const VectorX& a = dynamics_->acceleration();
   for (int i = 0; i < nv_; ++i) {
     xdot[i] = x[nv_ + i];   // q̇ = v (planar base: nq = nv)
@@ -300,7 +314,7 @@ void Walker::build_guards() {
 }
 
 void Walker::guards(double t, const double* x, double* g) {
-  solve(t, x);
+  solve_once(t, x, true);
   for (std::size_t i = 0; i < guards_.size(); ++i) {
     const Guard& guard = guards_[i];
     switch (guard.kind) {
@@ -412,6 +426,7 @@ std::string Walker::phase() const { return phase_name(foot(rear_), foot(1 - rear
 std::string Walker::rear_leg_name() const { return rear_ == 0 ? "right" : "left"; }
 
 ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
+  solved_ = solved_kinematics_ = false;
   ResetOutcome outcome;
   std::vector<std::string> names;
   std::vector<int> closing;
@@ -651,6 +666,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
 }
 
 bool Walker::project(double, double* x) {
+  solved_ = solved_kinematics_ = false;
   for (int i = 0; i < nv_; ++i) {
     q_[i] = x[i];
     v_[i] = x[nv_ + i];
@@ -664,7 +680,7 @@ bool Walker::project(double, double* x) {
 }
 
 WalkSample Walker::sample(double t, const double* x) {
-  solve(t, x);
+  solve_once(t, x, true);
   WalkSample s;
   s.time = t;
   s.phase = phase();
@@ -678,6 +694,8 @@ WalkSample Walker::sample(double t, const double* x) {
   s.kinetic = kinetic_energy(*model_, *data_, q_, v_);
   s.potential = potential_energy(*model_, *data_, q_);
   s.residual = constraint_residual(*model_, *data_, contacts_, modes_, ground_, q_, v_);
+  // The kinematics in data_ are now those of the calls above, no longer those of the solve.
+  solved_kinematics_ = false;
   return s;
 }
 

@@ -137,6 +137,11 @@ class Walker : public HybridSystem {
 
   // τ and the KKT solve at (t, q, v) in the current mode (data then holds kinematics at (q, v)).
   void solve(double t, const double* x);
+  // The same for the integrators' calls (derivative, guards, sample), skipped when the last of these calls solved at
+  // the same (t, x) bit for bit and nothing has changed the mode or the workspaces since: the integrators often ask
+  // again at the point they have just evaluated (CVODE's guards at an output time, then the sample there; the fixed
+  // step's guards at the end of a step, then its derivative). kinematics: the caller also reads data_ (guards).
+  void solve_once(double t, const double* x, bool kinematics);
   // The controller's torque at (t, q_, v_) for contact modes `modes` (nv).
   void controller_torque(double t, const ContactModes& modes, Eigen::Ref<VectorX> tau);
   // Modes consistent at acceleration level among `candidates` at (q_, v_). Reacting: the controller's torque for
@@ -188,6 +193,11 @@ class Walker : public HybridSystem {
 
   // Workspaces (sized once).
   VectorX q_, v_, tau_;
+  // The last solve of solve_once: its (t, x) (2 nv), whether its results in dynamics_ and its kinematics in data_
+  // are still current (cleared by reset, project and initial_state; the kinematics also by sample).
+  double solved_t_ = 0.0;
+  std::vector<double> solved_x_;
+  bool solved_ = false, solved_kinematics_ = false;
   long solves_ = 0;
   std::vector<WalkEvent> events_;
 };
