@@ -7,7 +7,8 @@ using namespace heeltoe;
 
 namespace {
 
-// On random states: M a + h = RNEA, M symmetric positive definite, ABA inverts RNEA, g = h at rest, T = ½ vᵀ M v.
+// On random states: M a + h = RNEA, M symmetric positive definite, ABA inverts RNEA, g = h at rest (also from the
+// placements alone, and as the gradient of the potential energy), T = ½ vᵀ M v.
 void check_consistency(const Model& model, unsigned seed, int trials) {
   Data data(model);
   std::mt19937 rng(seed);
@@ -25,6 +26,15 @@ void check_consistency(const Model& model, unsigned seed, int trials) {
     const VectorX g = gravity(model, data, q);
     const VectorX h0 = nonlinear_effects(model, data, q, VectorX::Zero(model.nv()));
     CHECK((g - h0).norm() <= 1e-12 * (1.0 + g.norm()));
+    // g from the placements alone (subtree gravity wrenches, no Newton–Euler pass) is the same g, and both are the
+    // gradient of the potential energy along v: dV/dε V(q ⊕ ε v) = g · v (central differences).
+    forward_kinematics(model, data, q);
+    const VectorX g_placements = gravity_from_kinematics(model, data);
+    CHECK((g_placements - g).norm() <= 1e-12 * (1.0 + g.norm()));
+    const double eps = 1e-6;
+    const double dv = (potential_energy(model, data, integrate(model, q, v, eps)) -
+                       potential_energy(model, data, integrate(model, q, v, -eps))) / (2.0 * eps);
+    CHECK(dv == Approx(g_placements.dot(v)).margin(1e-6 * (1.0 + g.norm() * v.norm())));
     CHECK(kinetic_energy(model, data, q, v) == Approx(0.5 * v.dot(mass * v)).epsilon(1e-12));
   }
 }

@@ -67,6 +67,36 @@ const VectorX& gravity(const Model& model, Data& data, ConstVectorRef q) {
   return data.gravity_torque;
 }
 
+const VectorX& gravity_from_kinematics(const Model& model, Data& data) {
+  const int nb = model.nbodies();
+  const Vector3& g = model.gravity();
+  // Moments about body 1's origin (close to the robot, wherever it walks), world axes.
+  const Vector3 origin = nb > 1 ? data.body_placement[1].translation : Vector3::Zero();
+  data.subtree_mass[0] = 0.0;
+  data.subtree_first_moment[0].setZero();
+  for (int b = 1; b < nb; ++b) {
+    const Inertia& in = model.body_inertia(b);
+    data.subtree_mass[b] = in.mass;
+    data.subtree_first_moment[b] = in.mass * (data.body_placement[b].act_point(in.com) - origin);
+  }
+  // Leaves to root: the subtree of b is complete when b is reached (parent < child); g_b = −S_bᵀ f_b with the
+  // subtree's gravity wrench f_b = [Σ m c × g; (Σ m) g] and S_b in world axes about the origin.
+  VectorX& tau = data.gravity_torque;
+  for (int b = nb - 1; b >= 1; --b) {
+    const Transform& placement = data.body_placement[b];
+    const Vector3 moment = data.subtree_first_moment[b].cross(g), force = data.subtree_mass[b] * g;
+    const int iv = model.v_index(b);
+    for (int k = 0; k < model.joint_nv(b); ++k) {
+      const Vector6 s = act_motion(placement.rotation, placement.translation - origin, joint_motion_column(model, b, k));
+      tau[iv + k] = -(s.head<3>().dot(moment) + s.tail<3>().dot(force));
+    }
+    const int p = model.parent(b);
+    data.subtree_mass[p] += data.subtree_mass[b];
+    data.subtree_first_moment[p] += data.subtree_first_moment[b];
+  }
+  return tau;
+}
+
 VectorX joint_damping_torque(const Model& model, ConstVectorRef v) {
   check_vector(v, model.nv(), "v", "joint_damping_torque");
   return model.damping().cwiseProduct(v);

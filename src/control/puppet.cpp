@@ -77,6 +77,16 @@ void PuppetController::torque(Data& data, ConstVectorRef q, double t, double pha
   if (support != 0 && support != 1)
     throw ArgumentError("PuppetController::torque: support leg " + std::to_string(support) + " is not 0 or 1");
   forward_kinematics(model_, data, q);
+  torque_from_kinematics(data, t, phase_origin, support, tau);
+}
+
+void PuppetController::torque_from_kinematics(const Data& data, double t, double phase_origin, int support,
+                                              Eigen::Ref<VectorX> tau) const {
+  if (tau.size() != model_.nv())
+    throw ArgumentError("PuppetController::torque: tau has size " + std::to_string(tau.size()) + ", expected " +
+                        std::to_string(model_.nv()));
+  if (support != 0 && support != 1)
+    throw ArgumentError("PuppetController::torque: support leg " + std::to_string(support) + " is not 0 or 1");
   tau.setZero();
   // Eq. 25: τ = J_Kᵀ f_K + J_Hᵀ f_H.
   add_force(data, knee_joints_[support], knee_frame_[support], knee_force(t, phase_origin), tau);

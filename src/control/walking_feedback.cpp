@@ -106,13 +106,15 @@ void WalkingFeedbackController::torque(Data& data, ConstVectorRef q, ConstVector
   const Leg& stance = legs_[s];
   const Leg& swing = legs_[w];
 
+  // Placements and twists, once for every term below.
+  forward_kinematics(model_, data, q, v);
+
   // The puppet input (Eq. 25), from the stance foot.
-  puppet_.torque(data, q, context.time, context.phase_origin, s, tau);
+  puppet_.torque_from_kinematics(data, context.time, context.phase_origin, s, tau);
   tau *= k.puppet_gain;
 
   // Gravity held on the stance sole: τ_g = g − J_cᵀ λ with J_c,baseᵀ λ = g_base, so τ_g vanishes on the base.
-  const VectorX& g = gravity(model_, data, q);
-  forward_kinematics(model_, data, q, v);
+  const VectorX& g = gravity_from_kinematics(model_, data);
   frame_jacobian_from_kinematics(model_, data, stance.sole_frame, ReferenceFrame::World, sole_jacobian_);
   Matrix3 jb;
   for (int c = 0; c < 3; ++c) jb.col(c) << sole_jacobian_(3, c), sole_jacobian_(5, c), sole_jacobian_(1, c);

@@ -15,6 +15,11 @@ const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVecto
 const VectorX& nonlinear_effects(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);
 // g(q) (nv), in data.gravity_torque: the joint forces that hold the robot still against gravity.
 const VectorX& gravity(const Model& model, Data& data, ConstVectorRef q);
+// The same g(q), from the body placements of a forward_kinematics already run at q, without a Newton–Euler pass:
+// g_j = −S_jᵀ [Σ m_k c_k × g; Σ m_k g] over the subtree of joint j (the gravity wrench of the subtree, world axes).
+// Also leaves data.subtree_mass and data.subtree_first_moment (first moments about body 1's origin). Equal to
+// gravity() up to rounding; cheaper where the placements are at hand (a controller after its kinematics).
+const VectorX& gravity_from_kinematics(const Model& model, Data& data);
 // D v (nv): the viscous joint friction of the model's damping coefficients.
 VectorX joint_damping_torque(const Model& model, ConstVectorRef v);
 

@@ -49,6 +49,10 @@ class PuppetController {
   // Eq. 25 at time t: joint torques (nv; zero on the base coordinates) with leg `support` (0 or 1) supporting and
   // phase origin T = phase_origin. Runs forward_kinematics(q) on data. Does not allocate.
   void torque(Data& data, ConstVectorRef q, double t, double phase_origin, int support, Eigen::Ref<VectorX> tau) const;
+  // The same from the placements of a forward_kinematics already run on data at q (a caller that needs the
+  // kinematics anyway, such as the walking feedback controller). Does not allocate.
+  void torque_from_kinematics(const Data& data, double t, double phase_origin, int support,
+                              Eigen::Ref<VectorX> tau) const;
 
   // f_K(t) of Eq. 26 (N, world axes).
   Vector3 knee_force(double t, double phase_origin) const;
