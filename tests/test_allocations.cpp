@@ -44,6 +44,7 @@ TEST_CASE("algorithms do not allocate once Data exists", "[allocations]") {
     CHECK(allocations_in([&] { nonlinear_effects(model, data, q, v); }) == 0);
     CHECK(allocations_in([&] { gravity(model, data, q); }) == 0);
     CHECK(allocations_in([&] { gravity_from_kinematics(model, data); }) == 0);
+    CHECK(allocations_in([&] { nonlinear_effects_from_kinematics(model, data, v); }) == 0);
     CHECK(allocations_in([&] { forward_kinematics(model, data, q); }) == 0);
     CHECK(allocations_in([&] { forward_kinematics(model, data, q, v); }) == 0);
     CHECK(allocations_in([&] { forward_kinematics(model, data, q, v, a); }) == 0);

@@ -26,11 +26,16 @@ void check_consistency(const Model& model, unsigned seed, int trials) {
     const VectorX g = gravity(model, data, q);
     const VectorX h0 = nonlinear_effects(model, data, q, VectorX::Zero(model.nv()));
     CHECK((g - h0).norm() <= 1e-12 * (1.0 + g.norm()));
-    // g from the placements alone (subtree gravity wrenches, no Newton–Euler pass) is the same g, and both are the
-    // gradient of the potential energy along v: dV/dε V(q ⊕ ε v) = g · v (central differences).
-    forward_kinematics(model, data, q);
+    // h and g from the kinematics already in data are h and g (the same arithmetic, after CRBA and after forward
+    // kinematics; g leaves the twists of forward_kinematics(q, v) as they were); g is the gradient of the potential
+    // energy along v: dV/dε V(q ⊕ ε v) = g · v (central differences).
+    crba(model, data, q);
+    CHECK(test::relative_error(nonlinear_effects_from_kinematics(model, data, v), h) <= 1e-14);
+    forward_kinematics(model, data, q, v);
+    const auto twists = data.body_velocity;
     const VectorX g_placements = gravity_from_kinematics(model, data);
-    CHECK((g_placements - g).norm() <= 1e-12 * (1.0 + g.norm()));
+    CHECK(test::relative_error(g_placements, g) <= 1e-14);
+    for (int b = 0; b < model.nbodies(); ++b) CHECK(data.body_velocity[b] == twists[b]);
     const double eps = 1e-6;
     const double dv = (potential_energy(model, data, integrate(model, q, v, eps)) -
                        potential_energy(model, data, integrate(model, q, v, -eps))) / (2.0 * eps);

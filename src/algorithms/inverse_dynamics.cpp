@@ -7,7 +7,9 @@ namespace heeltoe {
 
 namespace {
 
-// τ = RNEA(q, v, a) into `tau`; v or a may be null (taken as zero).
+// τ = RNEA(q, v, a) into `tau`; v or a may be null (taken as zero). q null: the joint transforms and placements in
+// data are current (a forward_kinematics or crba at q has just run) and are used as they are; then, without v, the
+// twists in data are left as they are too.
 void newton_euler(const Model& model, Data& data, const double* q, const double* v, const double* a,
                   VectorX& tau) {
   const Vector3& g = model.gravity();
@@ -15,8 +17,10 @@ void newton_euler(const Model& model, Data& data, const double* q, const double*
   for (int b = 1; b < model.nbodies(); ++b) {
     const int p = model.parent(b), iv = model.v_index(b);
     Transform& x = data.joint_transform[b];
-    joint_transform(model, b, q + model.q_index(b), x);
-    data.body_placement[b].set_product(data.body_placement[p], x);
+    if (q) {
+      joint_transform(model, b, q + model.q_index(b), x);
+      data.body_placement[b].set_product(data.body_placement[p], x);
+    }
     const Inertia& inertia = model.body_inertia(b);
     // Twist and acceleration as locals, stored once (RBDA Eq. 5.7–5.8 with c_J = 0).
     Vector6 vb = Vector6::Zero();
@@ -27,7 +31,7 @@ void newton_euler(const Model& model, Data& data, const double* q, const double*
       ab += cross_motion(vb, sv);
     }
     if (a) ab += joint_motion(model, b, a + iv);
-    data.body_velocity[b] = vb;
+    if (q || v) data.body_velocity[b] = vb;
     data.body_acceleration[b] = ab;
     // f = I (a − a_g) + v ×* I v, with the gravity field a_g = (0, g) seen in body coordinates.
     ab.tail<3>().noalias() -= data.body_placement[b].rotation.transpose() * g;
@@ -67,34 +71,15 @@ const VectorX& gravity(const Model& model, Data& data, ConstVectorRef q) {
   return data.gravity_torque;
 }
 
+const VectorX& nonlinear_effects_from_kinematics(const Model& model, Data& data, ConstVectorRef v) {
+  check_vector(v, model.nv(), "v", "nonlinear_effects_from_kinematics");
+  newton_euler(model, data, nullptr, v.data(), nullptr, data.nonlinear);
+  return data.nonlinear;
+}
+
 const VectorX& gravity_from_kinematics(const Model& model, Data& data) {
-  const int nb = model.nbodies();
-  const Vector3& g = model.gravity();
-  // Moments about body 1's origin (close to the robot, wherever it walks), world axes.
-  const Vector3 origin = nb > 1 ? data.body_placement[1].translation : Vector3::Zero();
-  data.subtree_mass[0] = 0.0;
-  data.subtree_first_moment[0].setZero();
-  for (int b = 1; b < nb; ++b) {
-    const Inertia& in = model.body_inertia(b);
-    data.subtree_mass[b] = in.mass;
-    data.subtree_first_moment[b] = in.mass * (data.body_placement[b].act_point(in.com) - origin);
-  }
-  // Leaves to root: the subtree of b is complete when b is reached (parent < child); g_b = −S_bᵀ f_b with the
-  // subtree's gravity wrench f_b = [Σ m c × g; (Σ m) g] and S_b in world axes about the origin.
-  VectorX& tau = data.gravity_torque;
-  for (int b = nb - 1; b >= 1; --b) {
-    const Transform& placement = data.body_placement[b];
-    const Vector3 moment = data.subtree_first_moment[b].cross(g), force = data.subtree_mass[b] * g;
-    const int iv = model.v_index(b);
-    for (int k = 0; k < model.joint_nv(b); ++k) {
-      const Vector6 s = act_motion(placement.rotation, placement.translation - origin, joint_motion_column(model, b, k));
-      tau[iv + k] = -(s.head<3>().dot(moment) + s.tail<3>().dot(force));
-    }
-    const int p = model.parent(b);
-    data.subtree_mass[p] += data.subtree_mass[b];
-    data.subtree_first_moment[p] += data.subtree_first_moment[b];
-  }
-  return tau;
+  newton_euler(model, data, nullptr, nullptr, nullptr, data.gravity_torque);
+  return data.gravity_torque;
 }
 
 VectorX joint_damping_torque(const Model& model, ConstVectorRef v) {

@@ -78,13 +78,8 @@ Vector6 bias_spatial_acceleration(const Model& model, const Data& data, ConstVec
   return a;
 }
 
-}  // namespace
-
-Vector3 point_bias_acceleration(const Model& model, const Data& data, ConstVectorRef v, int body,
-                                const Vector3& point) {
-  check_vector(v, model.nv(), "v", "point_bias_acceleration");
-  check_index(body, model.nbodies(), "body", "point_bias_acceleration");
-  const Vector6 a = bias_spatial_acceleration(model, data, v, body);
+// The classical world acceleration of `point` (body coordinates) on `body` whose world spatial acceleration is a.
+Vector3 classical_point_acceleration(const Data& data, int body, const Vector3& point, const Vector6& a) {
   const Vector6 vw = data.body_placement[body].act_motion(data.body_velocity[body]);
   const Vector3 p = data.body_placement[body].act_point(point);
   // Spatial to classical at p: a_O + ω̇ × p + ω × ṗ, with ṗ = v_O + ω × p.
@@ -92,13 +87,23 @@ Vector3 point_bias_acceleration(const Model& model, const Data& data, ConstVecto
   return a.tail<3>() + a.head<3>().cross(p) + w.cross(point_velocity);
 }
 
+}  // namespace
+
+Vector3 point_bias_acceleration(const Model& model, const Data& data, ConstVectorRef v, int body,
+                                const Vector3& point) {
+  check_vector(v, model.nv(), "v", "point_bias_acceleration");
+  check_index(body, model.nbodies(), "body", "point_bias_acceleration");
+  return classical_point_acceleration(data, body, point, bias_spatial_acceleration(model, data, v, body));
+}
+
 Vector6 frame_bias_acceleration(const Model& model, const Data& data, ConstVectorRef v, int frame) {
   check_vector(v, model.nv(), "v", "frame_bias_acceleration");
   check_index(frame, model.nframes(), "frame", "frame_bias_acceleration");
   const Frame& f = model.frame(frame);
+  // One pass over the path for both parts.
   const Vector6 a = bias_spatial_acceleration(model, data, v, f.body);
   Vector6 out;
-  out << a.head<3>(), point_bias_acceleration(model, data, v, f.body, f.placement.translation);
+  out << a.head<3>(), classical_point_acceleration(data, f.body, f.placement.translation, a);
   return out;
 }
 

@@ -66,7 +66,11 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
     const double gap = p.z() - ground.height(p.x());
     // Translational rows at the point (Point) or the sole frame origin (Sole): J = [J_x; J_z], γ = J̇ q̇.
     point_jacobian_from_kinematics(model_, data, c.body, c.placement.translation, point_jacobian_);
-    const Vector3 gamma = point_bias_acceleration(model_, data, v, c.body, c.placement.translation);
+    // (A sole's point is its frame's origin: its γ comes with the pitch bias, from one pass over the path.)
+    const bool sole = c.kind == ContactKind::Sole;
+    const Vector6 frame_bias = sole ? frame_bias_acceleration(model_, data, v, c.frame) : Vector6::Zero();
+    const Vector3 gamma = sole ? Vector3(frame_bias.tail<3>())
+                               : point_bias_acceleration(model_, data, v, c.body, c.placement.translation);
     const bool sticking = state.mode == ContactMode::Sticking;
 
     // Normal row: z − h(x) = 0 (Eq. 9); a sliding contact's force column carries friction −s K j_t (Eq. 10–11).
@@ -91,10 +95,9 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
       ++r;
     }
     // Angle row (sole): pitch of the sole frame = 0 (Eq. 14, C₂); its multiplier is the sole moment (Eq. 15–16).
-    if (c.kind == ContactKind::Sole) {
+    if (sole) {
       // ω_y row: the pitch components of the ancestors' world motion subspaces.
       frame_jacobian_from_kinematics(model_, data, c.frame, ReferenceFrame::World, frame_jacobian_);
-      const Vector6 frame_bias = frame_bias_acceleration(model_, data, v, c.frame);
       const double pitch = pitch_angle(body.rotation * c.placement.rotation);
       jacobian_.row(r) = frame_jacobian_.row(1);
       force_jacobian_.row(r) = frame_jacobian_.row(1);
@@ -118,9 +121,9 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   check_vector(tau, nv, "tau", "ConstrainedDynamics::solve");
   contacts_.check(modes, "ConstrainedDynamics::solve");
 
-  // Joint-space terms: M (CRBA), h = C q̇ + g (RNEA at q̈ = 0, which leaves placements and twists), D q̇.
+  // Joint-space terms: M (CRBA), h = C q̇ + g (RNEA at q̈ = 0 on CRBA's placements; it leaves the twists), D q̇.
   crba(model_, data, q);
-  nonlinear_effects(model_, data, q, v);
+  nonlinear_effects_from_kinematics(model_, data, v);
   damping_torque_ = model_.damping().cwiseProduct(v);
   generalized_force_ = tau - data.nonlinear - damping_torque_;
   mass_factor_.compute(data.mass_matrix);

@@ -15,10 +15,11 @@ const VectorX& rnea(const Model& model, Data& data, ConstVectorRef q, ConstVecto
 const VectorX& nonlinear_effects(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v);
 // g(q) (nv), in data.gravity_torque: the joint forces that hold the robot still against gravity.
 const VectorX& gravity(const Model& model, Data& data, ConstVectorRef q);
-// The same g(q), from the body placements of a forward_kinematics already run at q, without a Newton–Euler pass:
-// g_j = −S_jᵀ [Σ m_k c_k × g; Σ m_k g] over the subtree of joint j (the gravity wrench of the subtree, world axes).
-// Also leaves data.subtree_mass and data.subtree_first_moment (first moments about body 1's origin). Equal to
-// gravity() up to rounding; cheaper where the placements are at hand (a controller after its kinematics).
+// The same h(q, v) and g(q) from the joint transforms and placements that a forward_kinematics or crba at q has
+// just left in data, without computing them again (the same arithmetic as the calls above). For callers that
+// have run the kinematics anyway: a controller after its forward kinematics, the contact solver after CRBA.
+// gravity_from_kinematics leaves the twists in data as they were (those of a forward_kinematics(q, v) stay valid).
+const VectorX& nonlinear_effects_from_kinematics(const Model& model, Data& data, ConstVectorRef v);
 const VectorX& gravity_from_kinematics(const Model& model, Data& data);
 // D v (nv): the viscous joint friction of the model's damping coefficients.
 VectorX joint_damping_torque(const Model& model, ConstVectorRef v);
