@@ -317,9 +317,60 @@ TEST_CASE("a KKT solve does not allocate", "[contact]") {
   modes[set.index("left_sole.heel")] = ContactState::sliding(1);
   modes[set.index("head_top")] = ContactState::sticking(0.0);
   solver.solve(data, q, v, tau, modes, ground);
+  const VectorX q2 = random_configuration(model, rng);
   test::AllocationCounter::start();
   for (int k = 0; k < 3; ++k) solver.solve(data, q, v, tau, modes, ground, DriftControl::critically_damped(5.0));
+  // A new q (M and its factor computed again), then the same q with another v (M kept).
+  solver.solve(data, q2, v, tau, modes, ground);
+  solver.solve(data, q2, tau, tau, modes, ground);
   CHECK(test::AllocationCounter::stop() == 0);
+}
+
+TEST_CASE("a solve at the q of the previous one gives what a fresh solver gives", "[contact]") {
+  // The solver keeps M(q) and its factor while q repeats bit for bit: every result must be the fresh solver's,
+  // whatever happened to data in between.
+  const Model model = test::maeba_biped();
+  Data data(model), other(model);
+  const ContactSet set = test::maeba_contacts(model);
+  ConstrainedDynamics solver(model, set);
+  const Ground ground(0.0, 0.5);
+  std::mt19937 rng(17);
+  const VectorX q1 = random_configuration(model, rng), q2 = random_configuration(model, rng);
+  const VectorX v1 = test::random_vector(model.nv(), rng), v2 = test::random_vector(model.nv(), rng);
+  const VectorX tau = test::random_vector(model.nv(), rng);
+  ContactModes sole = set.all_off(), two = set.all_off();
+  sole[set.index("right_sole")] = ContactState::sticking(0.0);
+  two[set.index("right_sole")] = ContactState::sticking(0.0);
+  two[set.index("left_sole")] = ContactState::sliding(-1);
+  struct Step {
+    const VectorX* q;
+    const VectorX* v;
+    const ContactModes* modes;
+  };
+  const Step steps[] = {{&q1, &v1, &sole}, {&q1, &v2, &sole}, {&q1, &v2, &two}, {&q2, &v1, &two},
+                        {&q1, &v1, &two},  {&q1, &v1, &sole}};
+  for (const Step& step : steps) {
+    // Something else works on data between the solves (kinematics and M at another q).
+    crba(model, data, q2);
+    forward_kinematics(model, data, q2, v2);
+    const VectorX a = solver.solve(data, *step.q, *step.v, tau, *step.modes, ground, DriftControl::critically_damped(4.0));
+    ConstrainedDynamics fresh(model, set);
+    const VectorX expected = fresh.solve(other, *step.q, *step.v, tau, *step.modes, ground,
+                                         DriftControl::critically_damped(4.0));
+    CHECK(a == expected);
+    CHECK(data.mass_matrix == other.mass_matrix);
+    CHECK(data.nonlinear == other.nonlinear);
+    for (int b = 0; b < model.nbodies(); ++b) {
+      CHECK(data.body_placement[b].rotation == other.body_placement[b].rotation);
+      CHECK(data.body_placement[b].translation == other.body_placement[b].translation);
+      CHECK(data.body_velocity[b] == other.body_velocity[b]);
+    }
+    for (int c = 0; c < set.size(); ++c) {
+      CHECK(solver.force(c).normal == fresh.force(c).normal);
+      CHECK(solver.force(c).tangential == fresh.force(c).tangential);
+      CHECK(solver.force(c).moment == fresh.force(c).moment);
+    }
+  }
 }
 
 TEST_CASE("contact kinematics: gaps, slip velocity and sole pitch", "[contact]") {

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "heeltoe/algorithms/inverse_dynamics.hpp"
 #include "heeltoe/algorithms/jacobian.hpp"
+#include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/algorithms/mass_matrix.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
 #include "heeltoe/core/error.hpp"
@@ -38,6 +40,8 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
   row_kind_.assign(capacity, RowKind::Normal);
   row_friction_.assign(capacity, 0.0);
   mass_factor_ = Eigen::LLT<MatrixX>(nv);
+  factored_q_.setZero(model.nq());
+  factored_mass_.setZero(nv, nv);
   minv_force_jacobian_.setZero(nv, capacity);
   free_acceleration_.setZero(nv);
   acceleration_.setZero(nv);
@@ -121,15 +125,26 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   check_vector(tau, nv, "tau", "ConstrainedDynamics::solve");
   contacts_.check(modes, "ConstrainedDynamics::solve");
 
-  // Joint-space terms: M (CRBA), h = C q̇ + g (RNEA at q̈ = 0 on CRBA's placements; it leaves the twists), D q̇.
-  crba(model_, data, q);
+  // Joint-space terms: M (CRBA) and its Cholesky factor, h = C q̇ + g (RNEA at q̈ = 0 on the placements; it leaves
+  // the twists), D q̇. M depends on q alone: at the q of the last factor, bit for bit (a difference Jacobian's
+  // velocity columns, trial modes at one state), only the placements are computed again.
+  if (factored_ && std::memcmp(q.data(), factored_q_.data(), sizeof(double) * factored_q_.size()) == 0) {
+    forward_kinematics(model_, data, q);
+    data.mass_matrix = factored_mass_;
+  } else {
+    factored_ = false;
+    crba(model_, data, q);
+    mass_factor_.compute(data.mass_matrix);
+    if (mass_factor_.info() != Eigen::Success)
+      throw SolverError("ConstrainedDynamics::solve: the mass matrix of model '" + model_.name() +
+                        "' is not positive definite (a body without inertia on a free coordinate?)");
+    factored_q_ = q;
+    factored_mass_ = data.mass_matrix;
+    factored_ = true;
+  }
   nonlinear_effects_from_kinematics(model_, data, v);
   damping_torque_ = model_.damping().cwiseProduct(v);
   generalized_force_ = tau - data.nonlinear - damping_torque_;
-  mass_factor_.compute(data.mass_matrix);
-  if (mass_factor_.info() != Eigen::Success)
-    throw SolverError("ConstrainedDynamics::solve: the mass matrix of model '" + model_.name() +
-                      "' is not positive definite (a body without inertia on a free coordinate?)");
   free_acceleration_ = generalized_force_;
   mass_factor_.solveInPlace(free_acceleration_);
 

@@ -124,6 +124,9 @@ class ConstrainedDynamics {
   std::vector<double> row_friction_;
   // Joint-space workspaces.
   Eigen::LLT<MatrixX> mass_factor_;
+  bool factored_ = false;           // mass_factor_ holds the factor of factored_mass_ = M(factored_q_)
+  VectorX factored_q_;              // (nq)
+  MatrixX factored_mass_;           // (nv × nv)
   MatrixX minv_force_jacobian_;     // Y = M⁻¹ Ĵᵀ (nv × max rows)
   VectorX free_acceleration_;       // M⁻¹ (τ − h − D q̇) (nv)
   VectorX acceleration_, contact_torque_, damping_torque_, generalized_force_;
