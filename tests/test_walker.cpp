@@ -185,20 +185,65 @@ TEST_CASE("after every impact the contact velocities vanish", "[walker]") {
 TEST_CASE("the walker's right-hand side does not allocate", "[walker]") {
   using heeltoe::test::AllocationCounter;
   if (!AllocationCounter::available()) return;
-  heeltoe::WalkScenario s = quiet_scenario("maeba_walk.scn");
-  heeltoe::Walker walker(s);
-  const std::vector<double> x = walker.initial_state();
-  std::vector<double> xdot(x.size()), g(walker.guard_count());
-  walker.derivative(0.1, x.data(), xdot.data());
-  AllocationCounter::start();
-  walker.derivative(0.2, x.data(), xdot.data());
-  walker.guards(0.2, x.data(), g.data());
-  CHECK(AllocationCounter::stop() == 0);
-  // The counter sees the allocations it should.
-  AllocationCounter::start();
-  std::vector<double> v(walker.state_size());
-  CHECK(AllocationCounter::stop() > 0);
-  CHECK(v.size() == x.size());
+  // The puppet and the feedback controller; a new point, then the same point again (the solve is skipped).
+  for (const char* file : {"maeba_walk.scn", "maeba_walk_feedback.scn"}) {
+    INFO(file);
+    heeltoe::WalkScenario s = quiet_scenario(file);
+    heeltoe::Walker walker(s);
+    const std::vector<double> x = walker.initial_state();
+    std::vector<double> xdot(x.size()), g(walker.guard_count());
+    walker.derivative(0.1, x.data(), xdot.data());
+    AllocationCounter::start();
+    walker.derivative(0.2, x.data(), xdot.data());
+    walker.guards(0.2, x.data(), g.data());
+    walker.guards(0.3, x.data(), g.data());
+    walker.derivative(0.3, x.data(), xdot.data());
+    CHECK(AllocationCounter::stop() == 0);
+    // The counter sees the allocations it should.
+    AllocationCounter::start();
+    std::vector<double> v(walker.state_size());
+    CHECK(AllocationCounter::stop() > 0);
+    CHECK(v.size() == x.size());
+  }
+}
+
+TEST_CASE("the walker solves again only at a new point, and gives what a fresh walker gives", "[walker]") {
+  heeltoe::WalkScenario s = quiet_scenario("maeba_walk_feedback.scn");
+  heeltoe::Walker walker(s), fresh(s);
+  std::vector<double> x = walker.initial_state();
+  fresh.initial_state();
+  const int n = walker.guard_count();
+  std::vector<double> xdot(x.size()), xdot_fresh(x.size()), g(n), g_fresh(n);
+  const long start = walker.solves();
+  walker.derivative(0.5, x.data(), xdot.data());
+  walker.guards(0.5, x.data(), g.data());            // the same point: no new solve
+  CHECK(walker.solves() == start + 1);
+  fresh.guards(0.5, x.data(), g_fresh.data());
+  CHECK(g == g_fresh);
+  walker.derivative(0.5, x.data(), xdot.data());
+  CHECK(walker.solves() == start + 1);
+  // One ulp in one coordinate, or another time, is a new point.
+  x[4] = std::nextafter(x[4], 1.0);
+  walker.guards(0.5, x.data(), g.data());
+  CHECK(walker.solves() == start + 2);
+  walker.derivative(0.6, x.data(), xdot.data());
+  CHECK(walker.solves() == start + 3);
+  fresh.derivative(0.6, x.data(), xdot_fresh.data());
+  CHECK(xdot == xdot_fresh);
+  // A projection may change the state and the workspaces: the next call solves again.
+  walker.project(0.6, x.data());
+  walker.derivative(0.6, x.data(), xdot.data());
+  CHECK(walker.solves() == start + 4);
+  fresh.derivative(0.6, x.data(), xdot_fresh.data());
+  CHECK(xdot == xdot_fresh);
+  // A sample reads the solve, then leaves other kinematics in the workspace: guards after it solve again.
+  const long before = walker.solves();
+  walker.sample(0.6, x.data());
+  CHECK(walker.solves() == before);
+  walker.guards(0.6, x.data(), g.data());
+  CHECK(walker.solves() == before + 1);
+  fresh.guards(0.6, x.data(), g_fresh.data());
+  CHECK(g == g_fresh);
 }
 
 // Timings for docs/results_maeba.md (hidden: run with `heeltoe_tests "[.benchmark]"`).
