@@ -8,17 +8,22 @@
 // runs every pair once) so that a slow spell of a shared machine falls on every pair alike. Per pair: the median
 // wall time and its range, the median thread CPU time, the integrator's counts, the KKT solves and the wall time
 // per KKT solve (the whole run's cost divided by its solves, so it includes everything else too).
-// Part 2, one KKT solve: ConstrainedDynamics::solve of the walker's model at its initial state for several contact
+// Part 2, one KKT solve: ConstrainedDynamics::solve of the walker's model near its initial state for several contact
 // sets, and its parts (CRBA, nonlinear effects, Cholesky factor of M), timed in batches of about T ms in rounds;
-// thread CPU time per call, median over the rounds. Also one walker right-hand side and one guard evaluation.
+// thread CPU time per call, median over the rounds. Each batch cycles over 16 states (the initial state with small
+// random changes of every coordinate and rate), so that no call repeats the previous one's q (the solver keeps M
+// and its factor while q repeats; one row times that case on purpose). Also one walker right-hand side and one
+// guard evaluation, over the same states at changing times.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -54,6 +59,14 @@ std::string fixed(double x, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
   return buffer;
+}
+
+// The machine's load average over 1, 5 and 15 minutes (Linux), for the record of a measurement.
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  double one = 0.0, five = 0.0, fifteen = 0.0;
+  if (!(in >> one >> five >> fifteen)) return "unknown";
+  return fixed(one, 2) + ", " + fixed(five, 2) + ", " + fixed(fifteen, 2);
 }
 
 const char* kUsage =
@@ -169,8 +182,24 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
   ConstrainedDynamics dynamics(model, contacts);
   const Ground ground(scenario.ground);
   const DriftControl drift = DriftControl::critically_damped(scenario.drift_rate);
-  const VectorX q = Eigen::Map<const VectorX>(x.data(), nv), v = Eigen::Map<const VectorX>(x.data() + nv, nv);
+  // States near the initial one: every coordinate moved by up to 1 mrad (or mm), every rate by up to 0.01.
+  constexpr int kStates = 16;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> small(-1.0, 1.0);
+  std::vector<std::vector<double>> states(kStates, x);
+  std::vector<VectorX> qs(kStates), vs(kStates);
+  for (int k = 0; k < kStates; ++k) {
+    for (int i = 0; i < nv; ++i) {
+      states[k][i] += 1e-3 * small(rng);
+      states[k][nv + i] += 1e-2 * small(rng);
+    }
+    qs[k] = Eigen::Map<const VectorX>(states[k].data(), nv);
+    vs[k] = Eigen::Map<const VectorX>(states[k].data() + nv, nv);
+  }
+  const VectorX& q = qs[0];
   const VectorX tau = VectorX::Constant(nv, 0.5);
+  int next = 0;   // the state of the next call
+  auto cycle = [&]() { return next = (next + 1) % kStates; };
   const int right = walker.sole_contact(0), left = walker.sole_contact(1);
   auto modes_with = [&](std::vector<std::pair<int, ContactState>> active) {
     ContactModes m = contacts.all_off();
@@ -196,18 +225,28 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
 
   std::vector<Micro> cases;
   auto add = [&](std::string name, std::function<void()> call) { cases.push_back({std::move(name), std::move(call), 1, {}}); };
-  add("KKT solve, no contact", [&] { dynamics.solve(data, q, v, tau, none, ground, drift); });
-  add("KKT solve, one sole sticking (3 rows)", [&] { dynamics.solve(data, q, v, tau, one_sole, ground, drift); });
-  add("KKT solve, sole sticking + heel sliding (4 rows)",
-      [&] { dynamics.solve(data, q, v, tau, sole_heel, ground, drift); });
-  add("KKT solve, sole sticking + sole sliding (5 rows)",
-      [&] { dynamics.solve(data, q, v, tau, sole_sole, ground, drift); });
-  add("KKT solve, two soles sticking (6 rows)", [&] { dynamics.solve(data, q, v, tau, two_soles, ground, drift); });
-  add("  part: CRBA", [&] { crba(model, data, q); });
-  add("  part: nonlinear effects (RNEA, q̈ = 0)", [&] { nonlinear_effects(model, data, q, v); });
+  auto kkt = [&](const ContactModes& modes) {
+    const int k = cycle();
+    dynamics.solve(data, qs[k], vs[k], tau, modes, ground, drift);
+  };
+  add("KKT solve, no contact", [&] { kkt(none); });
+  add("KKT solve, one sole sticking (3 rows)", [&] { kkt(one_sole); });
+  add("KKT solve, sole sticking + heel sliding (4 rows)", [&] { kkt(sole_heel); });
+  add("KKT solve, sole sticking + sole sliding (5 rows)", [&] { kkt(sole_sole); });
+  add("KKT solve, two soles sticking (6 rows)", [&] { kkt(two_soles); });
+  add("KKT solve, one sole sticking, same q as the previous solve (M and its factor kept)",
+      [&] { dynamics.solve(data, q, vs[cycle()], tau, one_sole, ground, drift); });
+  add("  part: CRBA", [&] { crba(model, data, qs[cycle()]); });
+  add("  part: nonlinear effects (RNEA, q̈ = 0)", [&] {
+    const int k = cycle();
+    nonlinear_effects(model, data, qs[k], vs[k]);
+  });
   add("  part: Cholesky factor of M", [&] { factor.compute(data.mass_matrix); });
-  add("forward kinematics (q, v)", [&] { forward_kinematics(model, data, q, v); });
-  add("gravity torque g(q) (RNEA, v = 0)", [&] { gravity(model, data, q); });
+  add("forward kinematics (q, v)", [&] {
+    const int k = cycle();
+    forward_kinematics(model, data, qs[k], vs[k]);
+  });
+  add("gravity torque g(q) (RNEA, v = 0)", [&] { gravity(model, data, qs[cycle()]); });
   // The two controllers alone, at the same state (the feedback one with the right sole sticking).
   const PuppetController puppet(model, scenario.puppet, scenario.layout);
   const WalkingFeedbackController controller(model, contacts, feedback_scenario.feedback, feedback_scenario.puppet,
@@ -216,16 +255,24 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
   GaitContext context;
   context.time = 0.1;
   context.modes = &one_sole;
-  add("puppet torque (Eq. 25-27)", [&] { puppet.torque(data, q, 0.1, 0.0, 0, torque); });
-  add("feedback controller torque", [&] { controller.torque(data, q, v, context, torque); });
+  add("puppet torque (Eq. 25-27)", [&] { puppet.torque(data, qs[cycle()], 0.1, 0.0, 0, torque); });
+  add("feedback controller torque", [&] {
+    const int k = cycle();
+    controller.torque(data, qs[k], vs[k], context, torque);
+  });
+  // The feedback walker's states: its own initial state moved alike.
+  std::vector<std::vector<double>> feedback_states(kStates, xf);
+  for (int k = 0; k < kStates; ++k)
+    for (std::size_t i = 0; i < xf.size(); ++i) feedback_states[k][i] += states[k][i] - x[i];
+  double t = 0.1;
   add("walker right-hand side, " + scenario.name + " (puppet, " + walker.phase() + ")",
-      [&] { walker.derivative(0.1, x.data(), xdot.data()); });
+      [&] { walker.derivative(t += 1e-6, states[cycle()].data(), xdot.data()); });
   add("walker guards, " + scenario.name + " (" + std::to_string(walker.guard_count()) + " guards)",
-      [&] { walker.guards(0.1, x.data(), g.data()); });
+      [&] { walker.guards(t += 1e-6, states[cycle()].data(), g.data()); });
   add("walker right-hand side, " + feedback_scenario.name + " (feedback, " + feedback.phase() + ")",
-      [&] { feedback.derivative(0.1, xf.data(), xdot.data()); });
+      [&] { feedback.derivative(t += 1e-6, feedback_states[cycle()].data(), xdot.data()); });
   add("walker guards, " + feedback_scenario.name + " (" + std::to_string(feedback.guard_count()) + " guards)",
-      [&] { feedback.guards(0.1, xf.data(), g.data()); });
+      [&] { feedback.guards(t += 1e-6, feedback_states[cycle()].data(), g.data()); });
   time_micro(cases, batch_ms, rounds);
 }
 
@@ -274,6 +321,7 @@ int main(int argc, char** argv) {
     if (integrator != "cvode" && integrator != "fixed" && integrator != "both")
       throw std::runtime_error("--integrator must be cvode, fixed or both");
     if (paths.empty()) paths = {scenarios + "/maeba_walk.scn", scenarios + "/maeba_walk_feedback.scn"};
+    std::cout << "load average at the start: " << load_average() << "\n\n";
     if (runs) {
       if (csv) std::filesystem::create_directories(out);
       std::vector<Cell> cells;
@@ -288,6 +336,7 @@ int main(int argc, char** argv) {
       time_runs(cells, reps, out, csv);
     }
     if (kkt) time_kkt(scenarios + "/maeba_walk.scn", scenarios + "/maeba_walk_feedback.scn", kkt_ms, kkt_rounds);
+    std::cout << "\nload average at the end: " << load_average() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "heeltoe_walk_timing: " << e.what() << "\n";
     return 1;
