@@ -353,7 +353,8 @@ TEST_CASE("a solve at the q of the previous one gives what a fresh solver gives"
     // Something else works on data between the solves (kinematics and M at another q).
     crba(model, data, q2);
     forward_kinematics(model, data, q2, v2);
-    const VectorX a = solver.solve(data, *step.q, *step.v, tau, *step.modes, ground, DriftControl::critically_damped(4.0));
+    const VectorX a =
+        solver.solve(data, *step.q, *step.v, tau, *step.modes, ground, DriftControl::critically_damped(4.0));
     ConstrainedDynamics fresh(model, set);
     const VectorX expected = fresh.solve(other, *step.q, *step.v, tau, *step.modes, ground,
                                          DriftControl::critically_damped(4.0));

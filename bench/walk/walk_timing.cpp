@@ -211,7 +211,8 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
   const ContactModes sole_heel = modes_with({{right, ContactState::sticking(0.0)},
                                              {walker.heel_contact(1), ContactState::sliding(1)}});
   const ContactModes sole_sole = modes_with({{right, ContactState::sticking(0.0)}, {left, ContactState::sliding(1)}});
-  const ContactModes two_soles = modes_with({{right, ContactState::sticking(0.0)}, {left, ContactState::sticking(0.0)}});
+  const ContactModes two_soles =
+      modes_with({{right, ContactState::sticking(0.0)}, {left, ContactState::sticking(0.0)}});
   Eigen::LLT<MatrixX> factor(nv);
   crba(model, data, q);
 
@@ -224,7 +225,9 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
   std::vector<double> xdot(x.size()), g(64);
 
   std::vector<Micro> cases;
-  auto add = [&](std::string name, std::function<void()> call) { cases.push_back({std::move(name), std::move(call), 1, {}}); };
+  auto add = [&](std::string name, std::function<void()> call) {
+    cases.push_back({std::move(name), std::move(call), 1, {}});
+  };
   auto kkt = [&](const ContactModes& modes) {
     const int k = cycle();
     dynamics.solve(data, qs[k], vs[k], tau, modes, ground, drift);
@@ -317,7 +320,8 @@ int main(int argc, char** argv) {
         throw std::runtime_error("unknown option '" + arg + "' (see --help)");
       }
     }
-    if (reps < 1 || kkt_rounds < 1 || !(kkt_ms > 0.0)) throw std::runtime_error("--reps, --kkt-rounds and --kkt-ms must be positive");
+    if (reps < 1 || kkt_rounds < 1 || !(kkt_ms > 0.0))
+      throw std::runtime_error("--reps, --kkt-rounds and --kkt-ms must be positive");
     if (integrator != "cvode" && integrator != "fixed" && integrator != "both")
       throw std::runtime_error("--integrator must be cvode, fixed or both");
     if (paths.empty()) paths = {scenarios + "/maeba_walk.scn", scenarios + "/maeba_walk_feedback.scn"};
