@@ -246,7 +246,8 @@ TEST_CASE("the walker solves again only at a new point, and gives what a fresh w
   CHECK(g == g_fresh);
 }
 
-// Timings for docs/results_maeba.md (hidden: run with `heeltoe_tests "[.benchmark]"`).
+// Quick timings (hidden: run with `heeltoe_tests "[.benchmark]"`); the measured tables of docs/benchmarks.md and
+// docs/results_maeba.md come from bench/walk (heeltoe_walk_timing).
 TEST_CASE("walker timings: one right-hand side (puppet torque + KKT solve), one guard evaluation, whole runs",
           "[.benchmark]") {
   using Clock = std::chrono::steady_clock;
@@ -254,12 +255,15 @@ TEST_CASE("walker timings: one right-hand side (puppet torque + KKT solve), one 
   heeltoe::Walker walker(s);
   const std::vector<double> x = walker.initial_state();
   std::vector<double> xdot(x.size()), g(walker.guard_count());
+  // Two states in turn, so that no call repeats the previous q (the solver would keep M and its factor).
+  std::vector<double> x2 = x;
+  x2[0] += 1e-6;
   const int n = 20000;
   auto start = Clock::now();
-  for (int i = 0; i < n; ++i) walker.derivative(1e-6 * i, x.data(), xdot.data());
+  for (int i = 0; i < n; ++i) walker.derivative(1e-6 * i, (i % 2 ? x2 : x).data(), xdot.data());
   const double rhs = std::chrono::duration<double>(Clock::now() - start).count() / n;
   start = Clock::now();
-  for (int i = 0; i < n; ++i) walker.guards(1e-6 * i, x.data(), g.data());
+  for (int i = 0; i < n; ++i) walker.guards(1e-6 * i, (i % 2 ? x2 : x).data(), g.data());
   const double guards = std::chrono::duration<double>(Clock::now() - start).count() / n;
   WARN("phase " << walker.phase() << ": one right-hand side " << rhs * 1e6 << " us, one guard evaluation ("
                 << walker.guard_count() << " guards) " << guards * 1e6 << " us");
