@@ -22,6 +22,20 @@ HeelToeForces heel_toe_split(double normal, double moment, double heel, double t
   return f;
 }
 
+SoleFriction sole_friction(double heel_friction, double toe_friction, double heel, double toe) {
+  // K_h F_R + K_t F_F with F_R = (n_y + x_t f_n) / L, F_F = −(n_y + x_h f_n) / L (Eq. 19 split).
+  if (heel_friction == toe_friction) return {heel_friction, 0.0};
+  const double length = toe - heel;
+  return {(heel_friction * toe - toe_friction * heel) / length, (heel_friction - toe_friction) / length};
+}
+
+void apply_friction_bound(ContactForce& f, const ContactState& state, double a, double b) {
+  // One ground: K and −s K λ_n as in Eq. 10–11; across grounds, the ends' bounds summed.
+  const double bound = b == 0.0 ? a * f.normal : a * f.normal + b * f.moment;
+  f.friction = b == 0.0 ? a : (f.normal > 0.0 ? bound / f.normal : a);
+  if (state.mode == ContactMode::Sliding) f.tangential = -state.slip_direction * bound;
+}
+
 ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& contacts)
     : model_(model), contacts_(contacts) {
   const int nv = model.nv();
@@ -47,6 +61,7 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
   point_jacobian_.setZero(3, nv);
   frame_jacobian_.setZero(6, nv);
   forces_.assign(contacts.size(), ContactForce());
+  moment_friction_.assign(contacts.size(), 0.0);
 }
 
 void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, const ContactModes& modes,
@@ -62,7 +77,12 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
                         " active constraint rows (" + contacts_.describe(modes) + ")");
     const Transform& body = data.body_placement[c.body];
     const Vector3 p = body.act_point(c.placement.translation);
-    const double friction = ground.friction(p.x());
+    // Friction: the ground's K under a point; under a sole, each end's own (sole_friction).
+    SoleFriction friction{ground.friction(p.x()), 0.0};
+    if (c.kind == ContactKind::Sole)
+      friction = sole_friction(ground.friction(body.act_point(c.heel_point()).x()),
+                               ground.friction(body.act_point(c.toe_point()).x()), c.heel, c.toe);
+    moment_friction_[i] = friction.moment;
     const double gap = p.z() - ground.height(p.x());
     // Translational rows at the point (Point) or the sole frame origin (Sole): J = [J_x; J_z], γ = J̇ q̇.
     point_jacobian_from_kinematics(model_, data, c.body, c.placement.translation, point_jacobian_);
@@ -72,12 +92,12 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
     // Normal row: z − h(x) = 0 (Eq. 9); a sliding contact's force column carries friction −s K j_t (Eq. 10–11).
     jacobian_.row(r) = point_jacobian_.row(2);
     force_jacobian_.row(r) = point_jacobian_.row(2);
-    if (!sticking) force_jacobian_.row(r) -= (state.slip_direction * friction) * point_jacobian_.row(0);
+    if (!sticking) force_jacobian_.row(r) -= (state.slip_direction * friction.normal) * point_jacobian_.row(0);
     bias_[r] = gamma.z();
     rhs_[r] = -gamma.z() - drift.velocity_gain * jacobian_.row(r).dot(v) - drift.position_gain * gap;
     row_contact_[r] = i;
     row_kind_[r] = RowKind::Normal;
-    row_friction_[r] = friction;
+    row_friction_[r] = friction.normal;
     ++r;
     // Tangential row (sticking): x − anchor_x = 0.
     if (sticking) {
@@ -87,7 +107,7 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
       rhs_[r] = -gamma.x() - drift.velocity_gain * jacobian_.row(r).dot(v) - drift.position_gain * (p.x() - state.anchor_x);
       row_contact_[r] = i;
       row_kind_[r] = RowKind::Tangential;
-      row_friction_[r] = friction;
+      row_friction_[r] = 0.0;
       ++r;
     }
     // Angle row (sole): pitch of the sole frame = 0 (Eq. 14, C₂); its multiplier is the sole moment (Eq. 15–16).
@@ -98,11 +118,14 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
       const double pitch = pitch_angle(body.rotation * c.placement.rotation);
       jacobian_.row(r) = frame_jacobian_.row(1);
       force_jacobian_.row(r) = frame_jacobian_.row(1);
+      // A sole across two grounds: its moment carries friction too (−s b j_t).
+      if (!sticking && friction.moment != 0.0)
+        force_jacobian_.row(r) -= (state.slip_direction * friction.moment) * point_jacobian_.row(0);
       bias_[r] = frame_bias[1];
       rhs_[r] = -frame_bias[1] - drift.velocity_gain * jacobian_.row(r).dot(v) - drift.position_gain * pitch;
       row_contact_[r] = i;
       row_kind_[r] = RowKind::Angle;
-      row_friction_[r] = friction;
+      row_friction_[r] = friction.moment;
       ++r;
     }
   }
@@ -168,11 +191,10 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
     const int i = row_contact_[r];
     ContactForce& f = forces_[i];
     f.active = true;
-    f.friction = row_friction_[r];
     switch (row_kind_[r]) {
       case RowKind::Normal:
         f.normal = multipliers_[r];
-        if (modes[i].mode == ContactMode::Sliding) f.tangential = -modes[i].slip_direction * f.friction * f.normal;
+        f.friction = row_friction_[r];
         break;
       case RowKind::Tangential: f.tangential = multipliers_[r]; break;
       case RowKind::Angle: f.moment = multipliers_[r]; break;
@@ -180,6 +202,7 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   }
   for (int i = 0; i < contacts_.size(); ++i) {
     const Contact& c = contacts_[i];
+    if (forces_[i].active) apply_friction_bound(forces_[i], modes[i], forces_[i].friction, moment_friction_[i]);
     if (!forces_[i].active || c.kind != ContactKind::Sole) continue;
     const HeelToeForces split = heel_toe_split(forces_[i].normal, forces_[i].moment, c.heel, c.toe);
     forces_[i].heel = split.heel;

@@ -32,22 +32,26 @@ ConstraintRows constraint_rows(const Model& model, const Data& data, const Conta
     const Contact& c = contacts[i];
     const Transform& body = data.body_placement[c.body];
     const Vector3 p = body.act_point(c.placement.translation);
-    const double friction = ground.friction(p.x());
+    // Friction: the ground's K under a point; under a sole, each end's own (sole_friction).
+    SoleFriction friction{ground.friction(p.x()), 0.0};
+    if (c.kind == ContactKind::Sole)
+      friction = sole_friction(ground.friction(body.act_point(c.heel_point()).x()),
+                               ground.friction(body.act_point(c.toe_point()).x()), c.heel, c.toe);
     point_jacobian_from_kinematics(model, data, c.body, c.placement.translation, pj);
     const bool sticking = state.mode == ContactMode::Sticking;
     // Normal row (friction column on sliding contacts, Eq. 10–11).
     rows.jacobian.row(r) = pj.row(2);
     rows.force_jacobian.row(r) = pj.row(2);
-    if (!sticking) rows.force_jacobian.row(r) -= (state.slip_direction * friction) * pj.row(0);
+    if (!sticking) rows.force_jacobian.row(r) -= (state.slip_direction * friction.normal) * pj.row(0);
     rows.position[r] = p.z() - ground.height(p.x());
-    add(i, RowKind::Normal, friction);
+    add(i, RowKind::Normal, friction.normal);
     ++r;
     // Tangential row.
     if (sticking) {
       rows.jacobian.row(r) = pj.row(0);
       rows.force_jacobian.row(r) = pj.row(0);
       rows.position[r] = p.x() - state.anchor_x;
-      add(i, RowKind::Tangential, friction);
+      add(i, RowKind::Tangential, 0.0);
       ++r;
     }
     // Sole angle row.
@@ -55,8 +59,10 @@ ConstraintRows constraint_rows(const Model& model, const Data& data, const Conta
       frame_jacobian_from_kinematics(model, data, c.frame, ReferenceFrame::World, fj);
       rows.jacobian.row(r) = fj.row(1);
       rows.force_jacobian.row(r) = fj.row(1);
+      if (!sticking && friction.moment != 0.0)
+        rows.force_jacobian.row(r) -= (state.slip_direction * friction.moment) * pj.row(0);
       rows.position[r] = pitch_angle(body.rotation * c.placement.rotation);
-      add(i, RowKind::Angle, friction);
+      add(i, RowKind::Angle, friction.moment);
       ++r;
     }
   }
@@ -83,21 +89,25 @@ std::vector<ContactForce> contact_forces(const ContactSet& contacts, const Conta
                                          const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
                                          const std::vector<double>& row_friction, const VectorX& multipliers) {
   std::vector<ContactForce> forces(contacts.size());
+  std::vector<double> moment_friction(contacts.size(), 0.0);
   for (int r = 0; r < static_cast<int>(row_contact.size()); ++r) {
     const int i = row_contact[r];
     ContactForce& f = forces[i];
     f.active = true;
-    f.friction = row_friction[r];
     switch (row_kind[r]) {
       case RowKind::Normal:
         f.normal = multipliers[r];
-        if (modes[i].mode == ContactMode::Sliding) f.tangential = -modes[i].slip_direction * f.friction * f.normal;
+        f.friction = row_friction[r];
         break;
       case RowKind::Tangential: f.tangential = multipliers[r]; break;
-      case RowKind::Angle: f.moment = multipliers[r]; break;
+      case RowKind::Angle:
+        f.moment = multipliers[r];
+        moment_friction[i] = row_friction[r];
+        break;
     }
   }
   for (int i = 0; i < contacts.size(); ++i) {
+    if (forces[i].active) apply_friction_bound(forces[i], modes[i], forces[i].friction, moment_friction[i]);
     if (!forces[i].active || contacts[i].kind != ContactKind::Sole) continue;
     const HeelToeForces split = heel_toe_split(forces[i].normal, forces[i].moment, contacts[i].heel, contacts[i].toe);
     forces[i].heel = split.heel;

@@ -15,7 +15,8 @@ struct ConstraintRows {
   VectorX position;                 // C(q) (m): gap, x − anchor, pitch
   std::vector<int> contact;         // per row
   std::vector<RowKind> kind;        // per row
-  std::vector<double> friction;     // per row: K under the contact
+  std::vector<double> friction;     // per row: its multiplier's coefficient in the friction bound (normal: K or
+                                    // a, tangential: 0, sole angle: b; sole_friction)
   int size() const { return static_cast<int>(contact.size()); }
 };
 
@@ -27,8 +28,8 @@ ConstraintRows constraint_rows(const Model& model, const Data& data, const Conta
 std::string dependent_contacts(const MatrixX& a, const std::vector<int>& row_contact, const ContactSet& contacts,
                                double tolerance);
 
-// Contact forces (or impulses) per contact from row multipliers: normal, tangential (sliding: −s K λ_n), moment, and
-// the heel/toe split of soles.
+// Contact forces (or impulses) per contact from row multipliers: normal, tangential (sliding: −s (a λ_n + b n_y)),
+// moment, and the heel/toe split of soles.
 std::vector<ContactForce> contact_forces(const ContactSet& contacts, const ContactModes& modes,
                                          const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
                                          const std::vector<double>& row_friction, const VectorX& multipliers);

@@ -281,15 +281,21 @@ void Walker::build_guards() {
       } else {
         const bool front_sole = !is_rear && c == sole_[leg];
         guards_.push_back({GuardKind::Slip, c, leg, 0.0, front_sole ? "slip stops" : n + " slip stops"});
-        // The next ground region in the slip direction: friction (and height) change there.
+        // The next ground region in the slip direction: friction (and height) change there. A sliding sole lies
+        // flat, so its heel and toe are at fixed offsets along x from its origin; each has its own edge.
         const ContactKinematics k = contact_kinematics(*model_, *data_, contacts_[c], ground_);
-        // (Looked up a micrometre ahead: a contact that has just reached an edge belongs to the region beyond it.)
-        const int region = ground_.region_index(k.position.x() + 1e-6 * state.slip_direction);
-        const int next = region + state.slip_direction;
-        if (next >= 0 && next < ground_.nregions()) {
+        const bool sole = contacts_[c].kind == ContactKind::Sole;
+        for (const double offset : sole ? std::vector<double>{contacts_[c].heel, contacts_[c].toe}
+                                        : std::vector<double>{0.0}) {
+          // (Looked up a micrometre ahead: a point that has just reached an edge belongs to the region beyond it.)
+          const double x_end = k.position.x() + offset;
+          const int region = ground_.region_index(x_end + 1e-6 * state.slip_direction);
+          const int next = region + state.slip_direction;
+          if (next < 0 || next >= ground_.nregions()) continue;
           const double edge = ground_.region(state.slip_direction > 0 ? next : region).x_begin;
+          const std::string who = !sole ? n : n + (offset == contacts_[c].heel ? " heel" : " toe");
           guards_.push_back({GuardKind::RegionEdge, c, leg, edge,
-                             n + " reaches the ground region at x = " + std::to_string(edge)});
+                             who + " reaches the ground region at x = " + std::to_string(edge), offset});
         }
       }
     }
@@ -317,7 +323,8 @@ void Walker::guards(double t, const double* x, double* g) {
         break;
       case GuardKind::RegionEdge:
         g[i] = modes_[guard.index].slip_direction *
-               (guard.edge - contact_kinematics(*model_, *data_, contacts_[guard.index], ground_).position.x());
+               (guard.edge - guard.offset -
+                contact_kinematics(*model_, *data_, contacts_[guard.index], ground_).position.x());
         break;
       case GuardKind::Turnover: {
         const TurnoverPoint& p = turnover_[guard.index];

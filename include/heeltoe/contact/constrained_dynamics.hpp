@@ -49,7 +49,8 @@ struct ContactForce {
   double moment = 0.0;      // Sole: moment about world +y at the sole frame origin (N m); 0 for points
   double heel = 0.0;        // Sole: heel normal force F_R (N), Eq. 19; 0 for points
   double toe = 0.0;         // Sole: toe normal force F_F (N), Eq. 19; 0 for points
-  double friction = 0.0;    // the ground's friction ratio K under the contact at this solve
+  double friction = 0.0;    // friction ratio K under the contact at this solve; for a sole whose ends stand on
+                            // different grounds, the effective (K_h F_R + K_t F_F) / λ_n (sole_friction)
   // K λ_n − |λ_t| (N): ≥ 0 while sticking is admissible (the guard for sticking → sliding).
   double friction_margin() const { return friction * normal - (tangential < 0.0 ? -tangential : tangential); }
 };
@@ -63,6 +64,20 @@ struct HeelToeForces {
   double toe = 0.0;    // F_F (N)
 };
 HeelToeForces heel_toe_split(double normal, double moment, double heel, double toe);
+
+// The Coulomb bound of a flat sole whose heel and toe stand on grounds of friction K_h and K_t: each end's normal
+// force carries its own bound, K_h F_R + K_t F_F, which by the split above is a λ_n + b n_y (n_y the sole moment).
+// A sliding sole's friction force is −s (a λ_n + b n_y); a sticking one needs |λ_t| ≤ a λ_n + b n_y. With one
+// ground under the whole sole, a = K exactly and b = 0 (Eq. 10–11 as printed).
+struct SoleFriction {
+  double normal = 0.0;   // a
+  double moment = 0.0;   // b (1/m)
+};
+SoleFriction sole_friction(double heel_friction, double toe_friction, double heel, double toe);
+
+// Completes a contact's force from its multipliers (normal, moment) and the coefficients of its friction bound
+// a λ_n + b n_y (a = K, b = 0 for a point): the effective friction ratio and, when sliding, the friction force.
+void apply_friction_bound(ContactForce& force, const ContactState& state, double a, double b);
 
 // What a constraint row constrains.
 enum class RowKind { Normal, Tangential, Angle };
@@ -121,7 +136,8 @@ class ConstrainedDynamics {
   VectorX bias_, rhs_;
   std::vector<int> row_contact_;
   std::vector<RowKind> row_kind_;
-  std::vector<double> row_friction_;
+  std::vector<double> row_friction_;        // per row: its multiplier's coefficient in the friction bound
+  std::vector<double> moment_friction_;     // per contact: b of its bound (0 but for a sole across grounds)
   // Joint-space workspaces.
   Eigen::LLT<MatrixX> mass_factor_;
   MatrixX minv_force_jacobian_;     // Y = M⁻¹ Ĵᵀ (nv × max rows)

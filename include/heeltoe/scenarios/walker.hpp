@@ -18,7 +18,8 @@
 //   point, active                normal force λ_n                      "f_n < 0" (rear toe lifts), "<c> f_n < 0"
 //   sticking contact             friction margin K λ_n − |λ_t|          "<c> slips"
 //   sliding contact              slip velocity times its direction s ẋ  "slip stops" (front foot), "<c> slip stops"
-//   sliding contact (regions)    distance to the next ground region in its slip direction
+//   sliding contact (regions)    distance to the next ground region in its slip direction (a sole: of its heel
+//                                and of its toe, whose grounds set its friction bound)
 //   turnover frame               its height above the ground            "turnover: <frame>"
 //   controller's view stale      time left until it sees the contacts  "the controller sees the contacts"
 // Resets (reset()): project the state onto the old mode's constraints; a turnover stops the run; closing contacts
@@ -133,6 +134,7 @@ class Walker : public HybridSystem {
     int leg = -1;         // leg the guard concerns (−1: none)
     double edge = 0.0;    // RegionEdge: the boundary's x
     std::string name;
+    double offset = 0.0;  // RegionEdge: where along a flat sole the crossing point is (its heel or toe; 0: a point)
   };
 
   // τ and the KKT solve at (t, q, v) in the current mode (data then holds kinematics at (q, v)).
