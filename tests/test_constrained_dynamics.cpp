@@ -101,6 +101,48 @@ TEST_CASE("bordered-system forces agree with RNEA on random states and every mod
   CHECK(solved == 1200);
 }
 
+TEST_CASE("a sole across two grounds: each end's force carries its own friction bound", "[contact]") {
+  const Model model = test::maeba_biped();
+  Data data(model);
+  const ContactSet set = test::maeba_contacts(model);
+  ConstrainedDynamics solver(model, set);
+  const int sole = set.index("right_sole");
+  const Contact& c = set[sole];
+  // One ground: K exactly, no moment term (Eq. 10–11 as printed).
+  CHECK(sole_friction(0.3, 0.3, c.heel, c.toe).normal == 0.3);
+  CHECK(sole_friction(0.3, 0.3, c.heel, c.toe).moment == 0.0);
+  std::mt19937 rng(5);
+  const double heel_friction = 0.6, toe_friction = 0.1;
+  for (int trial = 0; trial < 20; ++trial) {
+    const VectorX q = random_configuration(model, rng);
+    const VectorX v = test::random_vector(model.nv(), rng, 2.0);
+    const VectorX tau = test::random_vector(model.nv(), rng, 20.0);
+    // The region edge halfway between the heel and the toe, the heel on K = 0.6, the toe on K = 0.1.
+    forward_kinematics(model, data, q);
+    const double xh = data.body_placement[c.body].act_point(c.heel_point()).x();
+    const double xt = data.body_placement[c.body].act_point(c.toe_point()).x();
+    if (std::abs(xt - xh) < 0.2) continue;
+    const double first = xh < xt ? heel_friction : toe_friction, second = xh < xt ? toe_friction : heel_friction;
+    const Ground ground({GroundRegion{0.0, 0.05, first, "a"}, GroundRegion{0.5 * (xh + xt), 0.05, second, "b"}});
+    for (const ContactState& state : {ContactState::sliding(+1), ContactState::sliding(-1), ContactState::sticking(0.0)}) {
+      ContactModes modes = set.all_off();
+      modes[sole] = state;
+      const VectorX ddq = solver.solve(data, q, v, tau, modes, ground);
+      const ContactForce& f = solver.force(sole);
+      const double bound = heel_friction * f.heel + toe_friction * f.toe;
+      INFO(set.describe(modes) << ": F_R = " << f.heel << ", F_F = " << f.toe);
+      if (state.mode == ContactMode::Sliding) {
+        CHECK(f.tangential == Approx(-state.slip_direction * bound).margin(1e-9));
+      }
+      CHECK(f.friction_margin() == Approx(bound - std::abs(f.tangential)).margin(1e-9));
+      // τ + Jᵀλ = RNEA(q, v, q̈) + D v with the reported forces: the friction the rows carry is the one reported.
+      const VectorX contact = reported_contact_torque(model, data, q, set, solver.forces());
+      const VectorX rhs = rnea(model, data, q, v, ddq) + joint_damping_torque(model, v);
+      CHECK((tau + contact - rhs).cwiseAbs().maxCoeff() < 1e-9);
+    }
+  }
+}
+
 TEST_CASE("constraint acceleration rows hold without drift control", "[contact]") {
   const Model model = test::maeba_biped();
   Data data(model);

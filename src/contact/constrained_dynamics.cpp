@@ -32,7 +32,7 @@ SoleFriction sole_friction(double heel_friction, double toe_friction, double hee
 void apply_friction_bound(ContactForce& f, const ContactState& state, double a, double b) {
   // One ground: K and −s K λ_n as in Eq. 10–11; across grounds, the ends' bounds summed.
   const double bound = b == 0.0 ? a * f.normal : a * f.normal + b * f.moment;
-  f.friction = b == 0.0 ? a : (f.normal > 0.0 ? bound / f.normal : a);
+  f.friction = b == 0.0 || f.normal == 0.0 ? a : bound / f.normal;   // so that friction_margin() = bound − |λ_t|
   if (state.mode == ContactMode::Sliding) f.tangential = -state.slip_direction * bound;
 }
 
