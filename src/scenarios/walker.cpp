@@ -224,6 +224,11 @@ ModeSelection Walker::select_modes(double t, const ContactModes& proposed, const
   ModeSelectionOptions options;
   options.drift = drift_;
   options.best_effort = best_effort;
+  // At an event root, forces, slip velocities and accelerations are off by the root's time tolerance (1e-9 s)
+  // times their rates (~1e4 N/s, ~10 m/s², ~1e3 m/s³): slacks of that size, far below anything physical.
+  options.force_tolerance = 1e-6 * model_->total_mass() * scenario_.gravity;
+  options.velocity_tolerance = 1e-8;
+  options.acceleration_tolerance = 1e-6;
   options.allowed = allowed;
   const VectorX q = q_, v = v_;
   const ModeTorque torque = [&](const ContactModes& modes, Eigen::Ref<VectorX> tau) {
