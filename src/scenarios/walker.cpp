@@ -537,7 +537,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
         if (modes_[c].active()) active = c;
       if (active < 0) continue;
       const ContactState old = modes_[active];
-      if (lifts || heel_lifts || toe_lifts || slips) crossed.push_back({active, old});
+      if (lifts || heel_lifts || toe_lifts || slips || stops) crossed.push_back({active, old});
       if (lifts || (heel_lifts && toe_lifts)) {
         // The foot leaves the ground.
         for (int c : family) proposed[c] = ContactState::off();
@@ -571,9 +571,14 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     project_to_constraints(*model_, *data_, contacts_, proposed, ground_, q_, v_);
     const std::vector<int> candidates = touching_contacts(closing);
     // Two rules for the choice: the proposal (the proposed feet as proposed, a contact that starts to slide either
-    // way), then anything but a mode whose guard has just fired.
+    // way), then anything; never a mode whose guard has just fired (a slip that has stopped does not go on).
     auto same_state = [](const ContactState& a, const ContactState& b) {
       return a.mode == b.mode && (a.mode != ContactMode::Sliding || a.slip_direction == b.slip_direction);
+    };
+    const ModeRule not_crossed = [&](const ContactModes& m) {
+      for (const auto& [c, state] : crossed)
+        if (same_state(m[c], state)) return false;
+      return true;
     };
     const ModeRule as_proposed = [&](const ContactModes& m) {
       for (int c : forced) {
@@ -581,12 +586,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
                                 started_slipping.end();
         if (either_way ? m[c].mode != ContactMode::Sliding : !same_state(m[c], proposed[c])) return false;
       }
-      return true;
-    };
-    const ModeRule not_crossed = [&](const ContactModes& m) {
-      for (const auto& [c, state] : crossed)
-        if (same_state(m[c], state)) return false;
-      return true;
+      return not_crossed(m);
     };
     // Modes consistent at acceleration level with a controller that sees them at once; failing that, with the
     // torque of the modes the controller has seen.
