@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: set up, build, run the paper's walking scenario (heeltoe walk, default scenarios/maeba_walk.scn) and
-# plot it beside the paper's figures. Writes into ./out: maeba_walk_state.csv, maeba_walk_events.csv, img/*.png.
+# the feedback scenario with its icy stretch (scenarios/maeba_walk_feedback.scn), and plot both beside the paper's
+# figures. Writes into ./out: maeba_walk_*.csv, maeba_walk_feedback_*.csv, img/*.png.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 HEELTOE_WITH_PYTHON=1 bash "$here/tools/setup.sh" "$here/build"
@@ -9,3 +10,6 @@ cd "$here/out"
 "$here/build/apps/heeltoe" walk
 "$here/build/venv/bin/python" "$here/tools/plot_maeba.py" --state maeba_walk_state.csv --events maeba_walk_events.csv \
   --out "$here/out/img"
+"$here/build/apps/heeltoe" walk --scenario "$here/scenarios/maeba_walk_feedback.scn"
+"$here/build/venv/bin/python" "$here/tools/plot_maeba.py" --state maeba_walk_feedback_state.csv \
+  --events maeba_walk_feedback_events.csv --prefix maeba_walk_feedback --out "$here/out/img"
