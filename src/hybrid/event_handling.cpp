@@ -106,13 +106,15 @@ namespace {
 double holding_sign(Crossing c) { return c == Crossing::Rising ? -1.0 : 1.0; }
 }  // namespace
 
+double EventHandling::band(int guard) const { return options_.guard_zero_tolerance * system_.guard_scale(guard); }
+
 double EventHandling::watched(int guard, double g) const {
   if (!pending(guard)) return g;
-  return g + holding_sign(system_.guard_crossing(guard)) * options_.guard_zero_tolerance;
+  return g + holding_sign(system_.guard_crossing(guard)) * band(guard);
 }
 
 double EventHandling::arming(int guard, double g) const {
-  return g - holding_sign(system_.guard_crossing(guard)) * options_.guard_zero_tolerance;
+  return g - holding_sign(system_.guard_crossing(guard)) * band(guard);
 }
 
 Crossing EventHandling::arm_crossing(int guard) const {
@@ -133,8 +135,7 @@ std::vector<int> EventHandling::guards_on_firing_side(double t, const std::vecto
     if (!std::isfinite(guard_values_[i]))
       throw SolverError("guard '" + system_.guard_name(i) + "' of mode '" + system_.mode_name() + "' is not finite at " +
                         format_time(t));
-    if (system_.guard_crossing(i) != Crossing::Either && std::abs(guard_values_[i]) <= options_.guard_zero_tolerance)
-      need_probe = true;
+    if (system_.guard_crossing(i) != Crossing::Either && std::abs(guard_values_[i]) <= band(i)) need_probe = true;
   }
   if (need_probe) {
     // Two classical Runge–Kutta steps of the probe time, accurate to fourth order: the first sees guards that
@@ -167,18 +168,19 @@ std::vector<int> EventHandling::guards_on_firing_side(double t, const std::vecto
       ++result_.stats.guard_evaluations;
     }
   }
-  // Moves of the probed guard below this are rounding noise.
-  const double noise = 1e-4 * options_.guard_zero_tolerance;
+  // Moves of the probed guard below this are rounding noise, or a departure too slow to trust over the next step
+  // (a gap that grows at third order after a grazing touch: 1e-13 m over the probe, where one step of a
+  // first-order integrator, or its bisection, can err by more and see it close again at once).
   for (int i = 0; i < n_guards; ++i) {
     const Crossing c = system_.guard_crossing(i);
     if (c == Crossing::Either) continue;
-    const double g = guard_values_[i];
-    if (std::abs(g) <= options_.guard_zero_tolerance) {
+    const double g = guard_values_[i], eps = band(i), noise = 1e-2 * eps;
+    if (std::abs(g) <= eps) {
       // Near zero: leaving the band [−ε, ε] on the firing side within the probe → the mode is wrong; moving
       // steadily to the holding side (at first order: a separating velocity; at second order: a heel lifting from
       // rest) → an ordinary guard; anything else (a contact released at zero force, whose gap grows at third order,
       // a slip velocity that starts with a dip of rounding size) → held in the dead band.
-      const double sign = holding_sign(c), eps = options_.guard_zero_tolerance;
+      const double sign = holding_sign(c);
       const double g0 = sign * g, g1 = sign * probe_values_[i], g2 = sign * probe_values_2_[i];
       if (g1 < -eps || g2 < -eps) {
         firing.push_back(i);

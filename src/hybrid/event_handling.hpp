@@ -72,6 +72,8 @@ class EventHandling {
   double watched(int guard, double g) const;
   // For a pending guard: the value whose crossing (in the direction arm_crossing) arms it.
   double arming(int guard, double g) const;
+  // The guard's dead band: guard_zero_tolerance × HybridSystem::guard_scale.
+  double band(int guard) const;
   Crossing arm_crossing(int guard) const;
 
  private:

@@ -143,7 +143,7 @@ SimulationResult simulate_fixed_step(HybridSystem& system, double t0, const std:
         for (std::size_t i = 0; i < g_start.size(); ++i) {
           const Crossing c = system.guard_crossing(static_cast<int>(i));
           if (c != Crossing::Either && !events.pending(static_cast<int>(i)) &&
-              std::abs(g_start[i]) <= options.guard_zero_tolerance)
+              std::abs(g_start[i]) <= events.band(static_cast<int>(i)))
             g_start[i] = (c == Crossing::Falling ? 1.0 : -1.0) * std::numeric_limits<double>::min();
         }
       }

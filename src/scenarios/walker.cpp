@@ -116,6 +116,7 @@ Walker::Walker(const WalkScenario& scenario) : scenario_(scenario) {
   q_ = VectorX::Zero(nq_);
   v_ = VectorX::Zero(nv_);
   tau_ = VectorX::Zero(nv_);
+  force_scale_ = 1e3 * model_->total_mass() * scenario.gravity;   // 1e-6 W per 1e-9
   modes_ = contacts_.all_off();
   sensed_ = modes_;
 }
@@ -224,9 +225,10 @@ ModeSelection Walker::select_modes(double t, const ContactModes& proposed, const
   ModeSelectionOptions options;
   options.drift = drift_;
   options.best_effort = best_effort;
-  // At an event root, forces, slip velocities and accelerations are off by the root's time tolerance (1e-9 s)
-  // times their rates (~1e4 N/s, ~10 m/s², ~1e3 m/s³): slacks of that size, far below anything physical.
-  options.force_tolerance = 1e-6 * model_->total_mass() * scenario_.gravity;
+  // At an event root, forces, slip velocities and accelerations are off by the root's time tolerance (1e-9 s) times
+  // their rates (~1e5 N/s, ~10 m/s², ~1e3 m/s³): slacks of that size, far below anything physical. The force slack
+  // equals the force guards' dead band (guard_scale), so that a contact admitted here does not fire at once.
+  options.force_tolerance = 1e-9 * force_scale_;
   options.velocity_tolerance = 1e-8;
   options.acceleration_tolerance = 1e-6;
   options.allowed = allowed;
@@ -308,6 +310,16 @@ void Walker::build_guards() {
   for (int i = 0; i < static_cast<int>(turnover_.size()); ++i)
     guards_.push_back({GuardKind::Turnover, i, -1, 0.0, "turnover: " + turnover_[i].frame});
   if (sensing_) guards_.push_back({GuardKind::Sensing, -1, -1, 0.0, "the controller sees the contacts"});
+}
+
+double Walker::guard_scale(int guard) const {
+  switch (guards_.at(guard).kind) {
+    case GuardKind::HeelForce:
+    case GuardKind::ToeForce:
+    case GuardKind::NormalForce:
+    case GuardKind::FrictionMargin: return force_scale_;
+    default: return 1.0;
+  }
 }
 
 void Walker::guards(double t, const double* x, double* g) {

@@ -87,6 +87,10 @@ class HybridSystem {
   virtual int guard_count() const = 0;
   virtual std::string guard_name(int guard) const = 0;
   virtual Crossing guard_crossing(int /*guard*/) const { return Crossing::Falling; }
+  // The size of one unit of this guard against the integrator's tolerances: its dead band after a reset is
+  // IntegratorOptions::guard_zero_tolerance × guard_scale (e.g. a force guard in newtons on a 100 N robot may want
+  // a wider band than a gap in metres). Positive.
+  virtual double guard_scale(int /*guard*/) const { return 1.0; }
   // g (guard_count() values) at (t, x). Allocation-free.
   virtual void guards(double t, const double* x, double* g) = 0;
 

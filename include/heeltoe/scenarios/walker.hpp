@@ -95,6 +95,9 @@ class Walker : public HybridSystem {
   void derivative(double t, const double* x, double* xdot) override;
   int guard_count() const override { return static_cast<int>(guards_.size()); }
   std::string guard_name(int guard) const override { return guards_[guard].name; }
+  // Force guards (heel/toe and normal forces, friction margins) have a dead band of 1e-6 of the robot's weight
+  // (with the default tolerance 1e-9): an event root is located to 1e-9 s, where forces change at up to ~1e5 N/s.
+  double guard_scale(int guard) const override;
   void guards(double t, const double* x, double* g) override;
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
   bool project(double t, double* x) override;
@@ -190,6 +193,7 @@ class Walker : public HybridSystem {
 
   // Workspaces (sized once).
   VectorX q_, v_, tau_;
+  double force_scale_ = 1.0;   // guard_scale of the force guards (N per unit of the integrator's tolerances)
   long solves_ = 0;
   std::vector<WalkEvent> events_;
 };
