@@ -156,9 +156,6 @@ void WalkingFeedbackController::torque(Data& data, ConstVectorRef q, ConstVector
   const bool swing_flat = modes[swing.sole].active(), swing_heel = modes[swing.heel].active();
   const bool swing_toe = modes[swing.toe].active();
   const bool in_air = !swing_flat && !swing_heel && !swing_toe;
-  // A swing foot on its toe pushes off when the stance foot stands flat and stuck (phase IV); otherwise it has
-  // landed toe first.
-  const bool pushing_off = swing_toe && modes[stance.sole].mode == ContactMode::Sticking;
   const Frame& af = model_.frame(swing.ankle_frame);
   const Vector3 ankle = data.body_placement[af.body].act_point(af.placement.translation);
   const Vector3 ankle_velocity = point_velocity(data, af.body, ankle);
@@ -197,13 +194,8 @@ void WalkingFeedbackController::torque(Data& data, ConstVectorRef q, ConstVector
         k.swing_knee_stiffness * (bend_target - (shank - thigh)) - k.swing_knee_damping * (shank_rate - thigh_rate);
     tau[model_.v_index(swing.hip)] += swing.sign_from_waist[0] * hip_torque;
     tau[model_.v_index(swing.knee)] += swing.sign_from_waist[1] * knee_torque;
-  } else if (swing_toe && !pushing_off) {
-    // On its toe while the stance foot does not stand flat and stuck (a toe-first landing, not a push-off): press
-    // it down like a heel landing.
-    swing_force = Vector3(0.0, 0.0, -k.landing_press);
   } else if (swing_toe) {
-    // Resting on its toe while the stance foot stands flat and stuck (the push-off of phase IV): pull the ankle up,
-    // more and more over swing_delay after T, to unload the toe.
+    // Resting on its toe: pull the ankle up, more and more over swing_delay after T, to unload the toe.
     // (Vertical damping only: damping the ankle's forward motion would push the toe back along the ground.)
     const double ramp = k.swing_delay > 0.0 ? smooth(std::clamp(phase_time / k.swing_delay, 0.0, 1.0)) : 1.0;
     swing_force = Vector3(0.0, 0.0, k.swing_stiffness * k.toe_lift * ramp - k.swing_damping * ankle_velocity.z());

@@ -21,12 +21,10 @@
 //              ankle relative to the hip acts instead: while the swing foot touches the ground with its heel, or
 //              lies flat and slides, it drives the ankle forward at landing_speed and presses it down with
 //              landing_press, so that the foot keeps sliding while the leg's push turns it flat; while it rests on its
-//              toe while the stance sole sticks (the push-off of phase IV), it pulls the ankle up with
-//              swing_stiffness · toe_lift, ramped in over swing_delay after T, to unload the toe; on its toe otherwise
-//              (landed toe first), it presses the ankle down with landing_press;
+//              toe, it pulls the ankle up with swing_stiffness · toe_lift, ramped in over swing_delay after T, to
+//              unload the toe;
 //   τ_foot     the swing ankle turns the swing foot from start_pitch (toe down, at toe-off) to landing_pitch (toe
-//              up, for a heel strike) while it is in the air; on its heel it gives a toe-down moment flatten_torque,
-//              landed on its toe the same heel-down; otherwise it leaves the foot free;
+//              up, for a heel strike) while it is in the air, and leaves it free once it touches;
 //   τ_push     once the front foot lies flat and sticks (the slip has just stopped), the foot behind it, still on
 //              the ground, gets a toe-down moment from its ankle: push_off_torque while it is still flat, so that its
 //              heel lifts at once (the walk goes III → IV without a double-support pause), toe_push_torque once it
