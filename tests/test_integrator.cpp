@@ -387,6 +387,37 @@ TEST_CASE("a guard at zero after a reset: departing at second order, held in the
 
 namespace {
 
+// The resting mass with its gap measured in a coarser unit: a dead band guard_scale times the tolerance.
+class ScaledResting : public Resting {
+ public:
+  ScaledResting(double push, double scale) : Resting(push), scale_(scale) {}
+  double guard_scale(int) const override { return scale_; }
+
+ private:
+  double scale_;
+};
+
+}  // namespace
+
+TEST_CASE("a guard's scale widens its dead band after a reset", "[hybrid]") {
+  for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::FixedStep}) {
+    IntegratorOptions o;
+    o.kind = kind;
+    INFO(heeltoe::to_string(kind));
+    // Slammed into the ground: wrong at once with the plain band (above), but inside a band 1e6 times wider for the
+    // whole probe, so it is held there and fires when the gap reaches −1e6 ε, at ½ a t² = 1e6 ε.
+    ScaledResting slammed(-1e3, 1e6);
+    const SimulationResult r = heeltoe::simulate(slammed, 0.0, {0.0, 0.0}, 0.1, o);
+    REQUIRE(r.events.size() == 1);
+    CHECK_FALSE(r.events[0].cascade);
+    const double expected = std::sqrt(2.0 * 1e6 * o.guard_zero_tolerance / 1e3);
+    CHECK(r.events[0].time > 0.5 * expected);
+    CHECK(r.events[0].time < (kind == IntegratorKind::Cvode ? 1.5 * expected : expected + 2.0 * o.fixed_step));
+  }
+}
+
+namespace {
+
 // z''' = jerk from rest at z = 0: the gap guard departs only at third order (like a heel released at zero force).
 class Jerked : public HybridSystem {
  public:
