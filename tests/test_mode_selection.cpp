@@ -7,14 +7,32 @@
 
 using namespace heeltoe;
 
+namespace {
+
+// A 2 kg point mass (x, z) on flat ground of friction 0.5, with one point contact "ball" at its centre.
+struct BallOnGround {
+  static constexpr double mass = 2.0, g = 9.8, friction = 0.5;
+  Model model = test::point_mass(mass);
+  Data data{model};
+  ContactSet set = one_point(model);
+  ConstrainedDynamics solver{model, set};
+  Ground ground{0.0, friction};
+  static ContactSet one_point(const Model& m) {
+    ContactSet c;
+    c.add_point(m, "ball", "centre");
+    return c;
+  }
+};
+
+}  // namespace
+
 TEST_CASE("a point mass on the ground: stick, slide or lift as the forces say", "[contact]") {
-  const double mass = 2.0, g = 9.8, friction = 0.5;
-  const Model model = test::point_mass(mass);
-  Data data(model);
-  ContactSet set;
-  set.add_point(model, "ball", "centre");
-  ConstrainedDynamics solver(model, set);
-  const Ground ground(0.0, friction);
+  BallOnGround b;
+  const double mass = b.mass, g = b.g, friction = b.friction;
+  Data& data = b.data;
+  const ContactSet& set = b.set;
+  ConstrainedDynamics& solver = b.solver;
+  const Ground& ground = b.ground;
   const VectorX q = VectorX::Zero(2);
   VectorX v = VectorX::Zero(2), tau = VectorX::Zero(2);
   // At rest, no push: sticking.
@@ -74,13 +92,12 @@ TEST_CASE("a flat foot whose heel would pull rolls onto its toe", "[contact]") {
 }
 
 TEST_CASE("mode selection evaluates a mode-dependent controller per trial assignment", "[contact]") {
-  const double mass = 2.0, g = 9.8, friction = 0.5;
-  const Model model = test::point_mass(mass);
-  Data data(model);
-  ContactSet set;
-  set.add_point(model, "ball", "centre");
-  ConstrainedDynamics solver(model, set);
-  const Ground ground(0.0, friction);
+  BallOnGround b;
+  const double mass = b.mass, g = b.g, friction = b.friction;
+  Data& data = b.data;
+  const ContactSet& set = b.set;
+  ConstrainedDynamics& solver = b.solver;
+  const Ground& ground = b.ground;
   const VectorX q = VectorX::Zero(2), v = VectorX::Zero(2);
   // A push that only acts while the ball slides: sticking (no push) is consistent and preferred.
   int calls = 0;
@@ -103,13 +120,12 @@ TEST_CASE("mode selection evaluates a mode-dependent controller per trial assign
 }
 
 TEST_CASE("a caller's rule leaves out the assignments it rejects", "[contact]") {
-  const double mass = 2.0, g = 9.8, friction = 0.5;
-  const Model model = test::point_mass(mass);
-  Data data(model);
-  ContactSet set;
-  set.add_point(model, "ball", "centre");
-  ConstrainedDynamics solver(model, set);
-  const Ground ground(0.0, friction);
+  BallOnGround b;
+  const double mass = b.mass, g = b.g, friction = b.friction;
+  Data& data = b.data;
+  const ContactSet& set = b.set;
+  ConstrainedDynamics& solver = b.solver;
+  const Ground& ground = b.ground;
   const VectorX q = VectorX::Zero(2), v = VectorX::Zero(2);
   VectorX tau = VectorX::Zero(2);
   tau << 0.5 * friction * mass * g, 0.0;   // inside the cone: sticking is the admissible choice
