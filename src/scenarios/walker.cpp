@@ -118,6 +118,7 @@ Walker::Walker(const WalkScenario& scenario) : scenario_(scenario) {
   v_ = VectorX::Zero(nv_);
   tau_ = VectorX::Zero(nv_);
   solved_x_.assign(2 * nv_, 0.0);
+  force_scale_ = 1e3 * model_->total_mass() * scenario.gravity;   // 1e-6 W per 1e-9
   modes_ = contacts_.all_off();
   sensed_ = modes_;
 }
@@ -238,6 +239,12 @@ ModeSelection Walker::select_modes(double t, const ContactModes& proposed, const
   ModeSelectionOptions options;
   options.drift = drift_;
   options.best_effort = best_effort;
+  // At an event root, forces, slip velocities and accelerations are off by the root's time tolerance (1e-9 s) times
+  // their rates (~1e5 N/s, ~10 m/s², ~1e3 m/s³): slacks of that size, far below anything physical. The force slack
+  // equals the force guards' dead band (guard_scale), so that a contact admitted here does not fire at once.
+  options.force_tolerance = 1e-9 * force_scale_;
+  options.velocity_tolerance = 1e-8;
+  options.acceleration_tolerance = 1e-6;
   options.allowed = allowed;
   const VectorX q = q_, v = v_;
   const ModeTorque torque = [&](const ContactModes& modes, Eigen::Ref<VectorX> tau) {
@@ -295,15 +302,21 @@ void Walker::build_guards() {
       } else {
         const bool front_sole = !is_rear && c == sole_[leg];
         guards_.push_back({GuardKind::Slip, c, leg, 0.0, front_sole ? "slip stops" : n + " slip stops"});
-        // The next ground region in the slip direction: friction (and height) change there.
+        // The next ground region in the slip direction: friction (and height) change there. A sliding sole lies
+        // flat, so its heel and toe are at fixed offsets along x from its origin; each has its own edge.
         const ContactKinematics k = contact_kinematics(*model_, *data_, contacts_[c], ground_);
-        // (Looked up a micrometre ahead: a contact that has just reached an edge belongs to the region beyond it.)
-        const int region = ground_.region_index(k.position.x() + 1e-6 * state.slip_direction);
-        const int next = region + state.slip_direction;
-        if (next >= 0 && next < ground_.nregions()) {
+        const bool sole = contacts_[c].kind == ContactKind::Sole;
+        for (const double offset : sole ? std::vector<double>{contacts_[c].heel, contacts_[c].toe}
+                                        : std::vector<double>{0.0}) {
+          // (Looked up a micrometre ahead: a point that has just reached an edge belongs to the region beyond it.)
+          const double x_end = k.position.x() + offset;
+          const int region = ground_.region_index(x_end + 1e-6 * state.slip_direction);
+          const int next = region + state.slip_direction;
+          if (next < 0 || next >= ground_.nregions()) continue;
           const double edge = ground_.region(state.slip_direction > 0 ? next : region).x_begin;
+          const std::string who = !sole ? n : n + (offset == contacts_[c].heel ? " heel" : " toe");
           guards_.push_back({GuardKind::RegionEdge, c, leg, edge,
-                             n + " reaches the ground region at x = " + std::to_string(edge)});
+                             who + " reaches the ground region at x = " + std::to_string(edge), offset});
         }
       }
     }
@@ -311,6 +324,16 @@ void Walker::build_guards() {
   for (int i = 0; i < static_cast<int>(turnover_.size()); ++i)
     guards_.push_back({GuardKind::Turnover, i, -1, 0.0, "turnover: " + turnover_[i].frame});
   if (sensing_) guards_.push_back({GuardKind::Sensing, -1, -1, 0.0, "the controller sees the contacts"});
+}
+
+double Walker::guard_scale(int guard) const {
+  switch (guards_.at(guard).kind) {
+    case GuardKind::HeelForce:
+    case GuardKind::ToeForce:
+    case GuardKind::NormalForce:
+    case GuardKind::FrictionMargin: return force_scale_;
+    default: return 1.0;
+  }
 }
 
 void Walker::guards(double t, const double* x, double* g) {
@@ -331,7 +354,8 @@ void Walker::guards(double t, const double* x, double* g) {
         break;
       case GuardKind::RegionEdge:
         g[i] = modes_[guard.index].slip_direction *
-               (guard.edge - contact_kinematics(*model_, *data_, contacts_[guard.index], ground_).position.x());
+               (guard.edge - guard.offset -
+                contact_kinematics(*model_, *data_, contacts_[guard.index], ground_).position.x());
         break;
       case GuardKind::Turnover: {
         const TurnoverPoint& p = turnover_[guard.index];
@@ -540,7 +564,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
         if (modes_[c].active()) active = c;
       if (active < 0) continue;
       const ContactState old = modes_[active];
-      if (lifts || heel_lifts || toe_lifts || slips) crossed.push_back({active, old});
+      if (lifts || heel_lifts || toe_lifts || slips || stops) crossed.push_back({active, old});
       if (lifts || (heel_lifts && toe_lifts)) {
         // The foot leaves the ground.
         for (int c : family) proposed[c] = ContactState::off();
@@ -574,9 +598,14 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     project_to_constraints(*model_, *data_, contacts_, proposed, ground_, q_, v_);
     const std::vector<int> candidates = touching_contacts(closing);
     // Two rules for the choice: the proposal (the proposed feet as proposed, a contact that starts to slide either
-    // way), then anything but a mode whose guard has just fired.
+    // way), then anything; never a mode whose guard has just fired (a slip that has stopped does not go on).
     auto same_state = [](const ContactState& a, const ContactState& b) {
       return a.mode == b.mode && (a.mode != ContactMode::Sliding || a.slip_direction == b.slip_direction);
+    };
+    const ModeRule not_crossed = [&](const ContactModes& m) {
+      for (const auto& [c, state] : crossed)
+        if (same_state(m[c], state)) return false;
+      return true;
     };
     const ModeRule as_proposed = [&](const ContactModes& m) {
       for (int c : forced) {
@@ -584,12 +613,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
                                 started_slipping.end();
         if (either_way ? m[c].mode != ContactMode::Sliding : !same_state(m[c], proposed[c])) return false;
       }
-      return true;
-    };
-    const ModeRule not_crossed = [&](const ContactModes& m) {
-      for (const auto& [c, state] : crossed)
-        if (same_state(m[c], state)) return false;
-      return true;
+      return not_crossed(m);
     };
     // Modes consistent at acceleration level with a controller that sees them at once; failing that, with the
     // torque of the modes the controller has seen.

@@ -18,7 +18,8 @@
 //   point, active                normal force λ_n                      "f_n < 0" (rear toe lifts), "<c> f_n < 0"
 //   sticking contact             friction margin K λ_n − |λ_t|          "<c> slips"
 //   sliding contact              slip velocity times its direction s ẋ  "slip stops" (front foot), "<c> slip stops"
-//   sliding contact (regions)    distance to the next ground region in its slip direction
+//   sliding contact (regions)    distance to the next ground region in its slip direction (a sole: of its heel
+//                                and of its toe, whose grounds set its friction bound)
 //   turnover frame               its height above the ground            "turnover: <frame>"
 //   controller's view stale      time left until it sees the contacts  "the controller sees the contacts"
 // Resets (reset()): project the state onto the old mode's constraints; a turnover stops the run; closing contacts
@@ -94,6 +95,9 @@ class Walker : public HybridSystem {
   void derivative(double t, const double* x, double* xdot) override;
   int guard_count() const override { return static_cast<int>(guards_.size()); }
   std::string guard_name(int guard) const override { return guards_[guard].name; }
+  // Force guards (heel/toe and normal forces, friction margins) have a dead band of 1e-6 of the robot's weight
+  // (with the default tolerance 1e-9): an event root is located to 1e-9 s, where forces change at up to ~1e5 N/s.
+  double guard_scale(int guard) const override;
   void guards(double t, const double* x, double* g) override;
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
   bool project(double t, double* x) override;
@@ -133,6 +137,7 @@ class Walker : public HybridSystem {
     int leg = -1;         // leg the guard concerns (−1: none)
     double edge = 0.0;    // RegionEdge: the boundary's x
     std::string name;
+    double offset = 0.0;  // RegionEdge: where along a flat sole the crossing point is (its heel or toe; 0: a point)
   };
 
   // τ and the KKT solve at (t, q, v) in the current mode (data then holds kinematics at (q, v)).
@@ -198,6 +203,7 @@ class Walker : public HybridSystem {
   double solved_t_ = 0.0;
   std::vector<double> solved_x_;
   bool solved_ = false, solved_kinematics_ = false;
+  double force_scale_ = 1.0;   // guard_scale of the force guards (N per unit of the integrator's tolerances)
   long solves_ = 0;
   std::vector<WalkEvent> events_;
 };
