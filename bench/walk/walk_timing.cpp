@@ -31,6 +31,7 @@
 
 #include "heeltoe/algorithms/inverse_dynamics.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
+#include "heeltoe/algorithms/mass_matrix_factor.hpp"
 #include "heeltoe/algorithms/mass_matrix.hpp"
 #include "heeltoe/contact/constrained_dynamics.hpp"
 #include "heeltoe/io/walk_scenario_file.hpp"
@@ -213,7 +214,8 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
   const ContactModes sole_sole = modes_with({{right, ContactState::sticking(0.0)}, {left, ContactState::sliding(1)}});
   const ContactModes two_soles =
       modes_with({{right, ContactState::sticking(0.0)}, {left, ContactState::sticking(0.0)}});
-  Eigen::LLT<MatrixX> factor(nv);
+  Eigen::LLT<MatrixX> dense_factor(nv);
+  MassMatrixFactor factor(model);
   crba(model, data, q);
 
   // The right-hand side and guards of both shipped walkers, at their initial states.
@@ -244,7 +246,8 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
     const int k = cycle();
     nonlinear_effects(model, data, qs[k], vs[k]);
   });
-  add("  part: Cholesky factor of M", [&] { factor.compute(data.mass_matrix); });
+  add("  part: factor of M (tree-sparse, RBDA §6.5)", [&] { factor.compute(data.mass_matrix); });
+  add("  for comparison: Eigen's dense LLT of M", [&] { dense_factor.compute(data.mass_matrix); });
   add("forward kinematics (q, v)", [&] {
     const int k = cycle();
     forward_kinematics(model, data, qs[k], vs[k]);

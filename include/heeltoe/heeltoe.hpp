@@ -16,4 +16,5 @@
 #include "heeltoe/algorithms/jacobian.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/algorithms/mass_matrix.hpp"
+#include "heeltoe/algorithms/mass_matrix_factor.hpp"
 #include "heeltoe/io/urdf.hpp"

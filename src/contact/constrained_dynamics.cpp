@@ -39,7 +39,7 @@ void apply_friction_bound(ContactForce& f, const ContactState& state, double a, 
 }
 
 ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& contacts)
-    : model_(model), contacts_(contacts) {
+    : model_(model), contacts_(contacts), mass_factor_(model) {
   const int nv = model.nv();
   const int capacity = std::max(1, contacts.max_rows());
   for (int i = 0; i < contacts.size(); ++i)
@@ -53,7 +53,6 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
   row_contact_.assign(capacity, -1);
   row_kind_.assign(capacity, RowKind::Normal);
   row_friction_.assign(capacity, 0.0);
-  mass_factor_ = Eigen::LLT<MatrixX>(nv);
   factored_q_.setZero(model.nq());
   factored_mass_.setZero(nv, nv);
   minv_force_jacobian_.setZero(nv, capacity);
@@ -157,8 +156,7 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   } else {
     factored_ = false;
     crba(model_, data, q);
-    mass_factor_.compute(data.mass_matrix);
-    if (mass_factor_.info() != Eigen::Success)
+    if (!mass_factor_.compute(data.mass_matrix))
       throw SolverError("ConstrainedDynamics::solve: the mass matrix of model '" + model_.name() +
                         "' is not positive definite (a body without inertia on a free coordinate?)");
     factored_q_ = q;
@@ -169,7 +167,7 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   damping_torque_ = model_.damping().cwiseProduct(v);
   generalized_force_ = tau - data.nonlinear - damping_torque_;
   free_acceleration_ = generalized_force_;
-  mass_factor_.solveInPlace(free_acceleration_);
+  mass_factor_.solve_in_place(free_acceleration_);
 
   // Constraint rows of the active contacts.
   assemble_rows(data, v, modes, ground, drift);
@@ -182,7 +180,7 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
     // Schur complement of M in Eq. 17: A λ = c − J M⁻¹ f with A = J M⁻¹ Ĵᵀ, then q̈ = M⁻¹ f + M⁻¹ Ĵᵀ λ.
     auto y = minv_force_jacobian_.leftCols(m);
     y = force_jacobian_.topRows(m).transpose();
-    mass_factor_.solveInPlace(y);
+    mass_factor_.solve_in_place(y);
     operator_.resize(m, m);
     operator_.noalias() = jacobian_.topRows(m).lazyProduct(y);
     reduced_rhs_.resize(m);

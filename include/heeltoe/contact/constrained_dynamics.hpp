@@ -11,7 +11,8 @@
 // the slip direction s). So M q̈ + h + D q̇ = τ + Ĵᵀλ, the sign of the design notes: λ_n > 0 when the ground pushes.
 //
 // Solution method. M is symmetric positive definite, so the bordered matrix is nonsingular exactly when the m × m
-// operator A = J M⁻¹ Ĵᵀ is. The solver eliminates q̈ with a Cholesky factor of M (RBDA §6.5 / §11.1),
+// operator A = J M⁻¹ Ĵᵀ is. The solver eliminates q̈ with a Cholesky factor of M (RBDA §6.5 / §11.1; the tree-sparse
+// factor of algorithms/mass_matrix_factor.hpp),
 // q̈ = M⁻¹(f + Ĵᵀλ), and solves A λ = c − J M⁻¹ f by full-pivoting LU (A is unsymmetric with sliding friction).
 // A rank below m (redundant rows such as a sole sticking together with its own heel point, or friction that makes
 // the rows conflict) throws SolverError naming the contacts involved instead of returning garbage.
@@ -26,6 +27,7 @@
 #include <Eigen/LU>
 
 #include "heeltoe/algorithms/arguments.hpp"
+#include "heeltoe/algorithms/mass_matrix_factor.hpp"
 #include "heeltoe/contact/contact_set.hpp"
 #include "heeltoe/contact/ground.hpp"
 #include "heeltoe/model/data.hpp"
@@ -139,7 +141,7 @@ class ConstrainedDynamics {
   std::vector<double> row_friction_;        // per row: its multiplier's coefficient in the friction bound
   std::vector<double> moment_friction_;     // per contact: b of its bound (0 but for a sole across grounds)
   // Joint-space workspaces.
-  Eigen::LLT<MatrixX> mass_factor_;
+  MassMatrixFactor mass_factor_;    // M = Lᵀ L with the tree's sparsity (RBDA §6.5)
   bool factored_ = false;           // mass_factor_ holds the factor of factored_mass_ = M(factored_q_)
   VectorX factored_q_;              // (nq)
   MatrixX factored_mass_;           // (nv × nv)

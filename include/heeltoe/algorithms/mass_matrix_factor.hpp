@@ -1,0 +1,53 @@
+// The joint-space mass matrix factored with the tree's branch-induced sparsity (RBDA §6.5, Tables 6.3 and 6.4).
+//
+// M(q) has M_ij = 0 unless coordinate i is an ancestor or a descendant of coordinate j in the tree (the parent of a
+// coordinate is the previous coordinate of its joint, or the last coordinate of the parent joint). Factored as
+//
+//   M = Lᵀ L,   L lower triangular with L_ij ≠ 0 only for j = i or j an ancestor of i,
+//
+// working from the leaves to the root, there is no fill-in: the factor costs O(Σ_i d_i²) and each solve O(Σ_i d_i)
+// for coordinate depths d_i, instead of O(n³) and O(n²) for a dense Cholesky factor, and the loops run over the
+// ancestors only. A general LLT on a small dynamic matrix spends most of its time in loop and blocking overhead; this
+// one is a handful of scalar loops.
+//
+// Workspaces are sized at construction; compute and the solves do not allocate.
+#pragma once
+
+#include <vector>
+
+#include "heeltoe/model/data.hpp"
+
+namespace heeltoe {
+
+class MassMatrixFactor {
+ public:
+  using RowMatrixX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  // The coordinates' parents λ(i) from the model's tree. The model need not outlive the factor.
+  explicit MassMatrixFactor(const Model& model);
+
+  // Factors M = Lᵀ L (RBDA Table 6.3). M (nv × nv) is read on and below its diagonal, at the tree's ancestor
+  // entries only. Returns false when a pivot is not positive (M is not positive definite); the factor is then
+  // unusable until the next successful compute. Throws ArgumentError for a wrong size.
+  bool compute(const MatrixX& mass);
+
+  // x ← M⁻¹ x (RBDA Table 6.4: Lᵀ y = x, then L x = y), for each column of x (nv × k; a vector is one column).
+  // Throws ArgumentError for a wrong size, SolverError without a valid factor.
+  void solve_in_place(Eigen::Ref<MatrixX> x) const;
+
+  // λ(i): the parent coordinate of coordinate i, −1 for a coordinate whose joint hangs from the world (nv).
+  const std::vector<int>& parents() const { return parent_; }
+  // L on and below the diagonal, at the ancestor entries (nv × nv, row-major); other entries are left as they were.
+  const RowMatrixX& factor() const { return factor_; }
+  // The factor of the last successful compute holds.
+  bool valid() const { return valid_; }
+
+ private:
+  void solve_column(double* x) const;
+
+  std::vector<int> parent_;
+  RowMatrixX factor_;
+  bool valid_ = false;
+};
+
+}  // namespace heeltoe
