@@ -293,8 +293,30 @@ TEST_CASE("inconsistent resets, bad starts and failures end with named reasons",
       CHECK_THROWS_AS(heeltoe::simulate(ball, 0.0, {1.0}, 1.0, o), heeltoe::ArgumentError);
       CHECK_THROWS_AS(heeltoe::simulate(ball, 1.0, {1.0, 0.0}, 0.0, o), heeltoe::ArgumentError);
       CHECK_THROWS_AS(heeltoe::simulate(ball, 0.0, {NAN, 0.0}, 1.0, o), heeltoe::ArgumentError);
+      IntegratorOptions no_age = o;
+      no_age.max_jacobian_age = 0;
+      CHECK_THROWS_WITH(heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 1.0, no_age),
+                        Catch::Contains("max_jacobian_age must be at least 1"));
     }
   }
+}
+
+TEST_CASE("CVODE keeps a difference Jacobian at most max_jacobian_age steps, for the same solution", "[hybrid]") {
+  // A long fall (no impact): the solver sets up its Newton matrix now and then; with age 1 every set-up forms a new
+  // Jacobian, with a long age only the first.
+  Ball ball(0.5);
+  IntegratorOptions o = precise(IntegratorKind::Cvode);
+  o.max_jacobian_age = 1;
+  const SimulationResult fresh = heeltoe::simulate(ball, 0.0, {100.0, 0.0}, 3.0, o);
+  o.max_jacobian_age = 100000;
+  const SimulationResult kept = heeltoe::simulate(ball, 0.0, {100.0, 0.0}, 3.0, o);
+  REQUIRE(fresh.completed());
+  REQUIRE(kept.completed());
+  CHECK(kept.stats.jacobian_evaluations >= 1);
+  CHECK(fresh.stats.jacobian_evaluations > kept.stats.jacobian_evaluations);
+  const double z = 100.0 - 0.5 * kGravity * 9.0;
+  CHECK(fresh.state[0] == Approx(z).margin(1e-8));
+  CHECK(kept.state[0] == Approx(z).margin(1e-8));
 }
 
 TEST_CASE("samples come at the requested interval and bracket every event", "[hybrid]") {

@@ -144,6 +144,9 @@ SimulationResult simulate_cvode(HybridSystem& system, double t0, const std::vect
   check_flag(CVodeSetMaxNumSteps(s.memory, options.max_internal_steps), "CVodeSetMaxNumSteps");
   if (options.max_step > 0.0) check_flag(CVodeSetMaxStep(s.memory, options.max_step), "CVodeSetMaxStep");
   check_flag(CVodeSetNoInactiveRootWarn(s.memory), "CVodeSetNoInactiveRootWarn");
+  // Within a mode the Jacobian changes slowly, and every reset re-initialises CVODE (a new Jacobian): keep each one
+  // longer than CVODE's default 51 steps (docs/benchmarks.md, "The walking simulator").
+  check_flag(CVodeSetJacEvalFrequency(s.memory, options.max_jacobian_age), "CVodeSetJacEvalFrequency");
   if (options.project_every_step) {
     check_flag(CVodeSetProjFn(s.memory, projection_callback), "CVodeSetProjFn");
     check_flag(CVodeSetProjErrEst(s.memory, SUNFALSE), "CVodeSetProjErrEst");

@@ -74,6 +74,7 @@ void check_simulation_arguments(const HybridSystem& system, double t0, const std
     throw ArgumentError(f + ": t_end must be finite and at least t0");
   if (!(options.rtol > 0.0) || !(options.atol > 0.0)) throw ArgumentError(f + ": rtol and atol must be positive");
   if (!(options.event_time_tolerance > 0.0)) throw ArgumentError(f + ": event_time_tolerance must be positive");
+  if (options.max_jacobian_age < 1) throw ArgumentError(f + ": max_jacobian_age must be at least 1");
   if (options.zeno_event_count < 2 || options.max_cascade < 0)
     throw ArgumentError(f + ": zeno_event_count must be at least 2 and max_cascade non-negative");
 }

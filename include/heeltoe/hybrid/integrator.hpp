@@ -86,6 +86,9 @@ struct IntegratorOptions {
   long max_internal_steps = 2000000; // per call to CVode between two outputs
   bool project_every_step = false;   // CVODE: call HybridSystem::project after every step (CVodeSetProjFn);
                                      // the fixed-step integrator always projects
+  long max_jacobian_age = 150;       // steps a difference Jacobian is kept at most (CVodeSetJacEvalFrequency; CVODE's
+                                     // own default is 51); CVODE forms one sooner when its Newton iteration fails
+                                     // or the step size changes much, and after every reset (≥ 1)
 
   // Fixed step.
   double fixed_step = 0.002;         // h (s)
