@@ -17,7 +17,14 @@
 
 namespace {
 
-const std::string kOut = HEELTOE_TEST_OUTPUT_DIR;
+// Each test case writes into its own empty folder under the test output folder (ctest runs them in parallel: a
+// shared log or a shared folder would let one case read the other's files).
+std::string fresh_folder(const std::string& name) {
+  const std::filesystem::path folder = std::filesystem::path(HEELTOE_TEST_OUTPUT_DIR) / name;
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
 
 // Fields of one CSV line (the walker's CSV never quotes a field that holds a comma in these tests' columns, but
 // descriptive phase names are plain text; a quoted field is unquoted here).
@@ -59,8 +66,9 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
-int run(const std::string& arguments) {
-  const std::string command = std::string(HEELTOE_CLI) + " " + arguments + " > " + kOut + "/cmd_walk.log 2>&1";
+// Runs the command with stdout and stderr into <folder>/cmd_walk.log; its exit code.
+int run(const std::string& folder, const std::string& arguments) {
+  const std::string command = std::string(HEELTOE_CLI) + " " + arguments + " > " + folder + "/cmd_walk.log 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -75,13 +83,14 @@ std::string slurp(const std::string& path) {
 }  // namespace
 
 TEST_CASE("heeltoe walk runs the paper's scenario end to end, logging every phase change", "[cli][walker]") {
+  const std::string kOut = fresh_folder("cli_walk_run");
   for (const char* integrator : {"cvode", "fixed"}) {
     INFO(integrator);
     const std::string states = kOut + "/cli_walk_state_" + integrator + ".csv";
     const std::string events = kOut + "/cli_walk_events_" + integrator + ".csv";
     std::remove(states.c_str());
     std::remove(events.c_str());
-    const int code = run(std::string("walk --quiet --integrator ") + integrator + " --state-csv " + states +
+    const int code = run(kOut, std::string("walk --quiet --integrator ") + integrator + " --state-csv " + states +
                          " --events-csv " + events);
     INFO(slurp(kOut + "/cmd_walk.log"));
     REQUIRE(code == 0);
@@ -125,6 +134,7 @@ TEST_CASE("heeltoe walk runs the paper's scenario end to end, logging every phas
 }
 
 TEST_CASE("heeltoe walk: a failed run says why, exits non-zero and writes nothing", "[cli][walker]") {
+  const std::string kOut = fresh_folder("cli_walk_failed");
   const std::string states = kOut + "/cli_walk_failed_state.csv", events = kOut + "/cli_walk_failed_events.csv";
   std::remove(states.c_str());
   std::remove(events.c_str());
@@ -136,7 +146,7 @@ TEST_CASE("heeltoe walk: a failed run says why, exits non-zero and writes nothin
     text.replace(text.find("[run]"), 5, "[run]\nzeno_events = 2\nzeno_window = 100");
     std::ofstream(scenario) << text;
   }
-  CHECK(run("walk --scenario " + scenario + " --state-csv " + states + " --events-csv " + events) == 1);
+  CHECK(run(kOut, "walk --scenario " + scenario + " --state-csv " + states + " --events-csv " + events) == 1);
   const std::string log = slurp(kOut + "/cmd_walk.log");
   CHECK(log.find("the run failed: Zeno behaviour") != std::string::npos);
   CHECK(log.find("no output written") != std::string::npos);
@@ -145,11 +155,11 @@ TEST_CASE("heeltoe walk: a failed run says why, exits non-zero and writes nothin
   for (const auto& entry : std::filesystem::directory_iterator(kOut))
     CHECK(entry.path().string().find(".csv.tmp") == std::string::npos);
   // Bad options and bad scenario files are errors too.
-  CHECK(run("walk --integrator rk4") != 0);
+  CHECK(run(kOut, "walk --integrator rk4") != 0);
   CHECK(slurp(kOut + "/cmd_walk.log").find("integrator must be 'cvode' or 'fixed'") != std::string::npos);
-  CHECK(run("walk --scenario /nonexistent.scn") != 0);
+  CHECK(run(kOut, "walk --scenario /nonexistent.scn") != 0);
   CHECK(slurp(kOut + "/cmd_walk.log").find("/nonexistent.scn: cannot open the file") != std::string::npos);
-  CHECK(run("walk --help") == 0);
+  CHECK(run(kOut, "walk --help") == 0);
   CHECK(slurp(kOut + "/cmd_walk.log").find("usage: heeltoe walk") != std::string::npos);
 }
 
