@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <set>
 
 #include "heeltoe/algorithms/inverse_dynamics.hpp"
 #include "heeltoe/algorithms/jacobian.hpp"
@@ -12,6 +11,7 @@
 #include "heeltoe/algorithms/mass_matrix.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
 #include "heeltoe/core/error.hpp"
+#include "constraint_rows.hpp"
 
 namespace heeltoe {
 
@@ -80,12 +80,7 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
                         " active constraint rows (" + contacts_.describe(modes) + ")");
     const Transform& body = data.body_placement[c.body];
     const Vector3 p = body.act_point(c.placement.translation);
-    // Friction: the ground's K under a point; under a sole, each end's own (sole_friction).
-    SoleFriction friction{ground.friction(p.x()), 0.0};
-    if (c.kind == ContactKind::Sole)
-      friction = sole_friction(ground.friction(body.act_point(c.heel_point()).x()),
-                               ground.friction(body.act_point(c.toe_point()).x()), c.heel, c.toe);
-    moment_friction_[i] = friction.moment;
+    const SoleFriction friction = detail::contact_friction(c, body, ground);
     const double gap = p.z() - ground.height(p.x());
     // Translational rows at the point (Point) or the sole frame origin (Sole): J = [J_x; J_z], γ = J̇ q̇.
     point_jacobian_from_kinematics(model_, data, c.body, c.placement.translation, point_jacobian_);
@@ -201,48 +196,17 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
     contact_torque_.noalias() = force_jacobian_.topRows(m).transpose() * multipliers_;
   }
 
-  // Per-contact forces from the multipliers, row by row.
-  for (ContactForce& f : forces_) f = ContactForce();
-  for (int r = 0; r < m; ++r) {
-    const int i = row_contact_[r];
-    ContactForce& f = forces_[i];
-    f.active = true;
-    switch (row_kind_[r]) {
-      case RowKind::Normal:
-        f.normal = multipliers_[r];
-        f.friction = row_friction_[r];
-        break;
-      case RowKind::Tangential: f.tangential = multipliers_[r]; break;
-      case RowKind::Angle: f.moment = multipliers_[r]; break;
-    }
-  }
-  for (int i = 0; i < contacts_.size(); ++i) {
-    const Contact& c = contacts_[i];
-    if (forces_[i].active) apply_friction_bound(forces_[i], modes[i], forces_[i].friction, moment_friction_[i]);
-    if (!forces_[i].active || c.kind != ContactKind::Sole) continue;
-    const HeelToeForces split = heel_toe_split(forces_[i].normal, forces_[i].moment, c.heel, c.toe);
-    forces_[i].heel = split.heel;
-    forces_[i].toe = split.toe;
-  }
+  // Per-contact forces from the multipliers.
+  detail::fill_contact_forces(contacts_, modes, m, row_contact_.data(), row_kind_.data(), row_friction_.data(),
+                              multipliers_.data(), forces_, moment_friction_);
   return acceleration_;
 }
 
 void ConstrainedDynamics::throw_singular(const ContactModes& modes) const {
   // Rows that take part in a dependency: the support of the left null space of A (error path: may allocate).
   const int m = rows_;
-  const MatrixX a = operator_.topLeftCorner(m, m);
-  Eigen::FullPivLU<MatrixX> lu(a.transpose());
-  lu.setThreshold(singular_tolerance_);
-  const MatrixX kernel = lu.kernel();
-  std::set<int> involved;
-  for (int k = 0; k < kernel.cols(); ++k) {
-    const double scale = kernel.col(k).cwiseAbs().maxCoeff();
-    for (int r = 0; r < m; ++r)
-      if (scale > 0.0 && std::abs(kernel(r, k)) > 1e-8 * scale) involved.insert(row_contact_[r]);
-  }
-  std::string names;
-  for (int i : involved) names += (names.empty() ? "'" : ", '") + contacts_[i].name + "'";
-  if (names.empty()) names = "(not identified)";
+  const std::string names =
+      detail::dependent_contacts(operator_.topLeftCorner(m, m), row_contact_, contacts_, singular_tolerance_);
   throw SolverError("ConstrainedDynamics::solve: the " + std::to_string(m) +
                     " active constraint rows are singular (rank " + std::to_string(lu_.rank()) +
                     "): redundant or conflicting contacts " + names + " in the set [" + contacts_.describe(modes) +

@@ -32,11 +32,7 @@ ConstraintRows constraint_rows(const Model& model, const Data& data, const Conta
     const Contact& c = contacts[i];
     const Transform& body = data.body_placement[c.body];
     const Vector3 p = body.act_point(c.placement.translation);
-    // Friction: the ground's K under a point; under a sole, each end's own (sole_friction).
-    SoleFriction friction{ground.friction(p.x()), 0.0};
-    if (c.kind == ContactKind::Sole)
-      friction = sole_friction(ground.friction(body.act_point(c.heel_point()).x()),
-                               ground.friction(body.act_point(c.toe_point()).x()), c.heel, c.toe);
+    const SoleFriction friction = contact_friction(c, body, ground);
     point_jacobian_from_kinematics(model, data, c.body, c.placement.translation, pj);
     const bool sticking = state.mode == ContactMode::Sticking;
     // Normal row (friction column on sliding contacts, Eq. 10–11).
@@ -85,12 +81,19 @@ std::string dependent_contacts(const MatrixX& a, const std::vector<int>& row_con
   return names.empty() ? "(not identified)" : names;
 }
 
-std::vector<ContactForce> contact_forces(const ContactSet& contacts, const ContactModes& modes,
-                                         const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
-                                         const std::vector<double>& row_friction, const VectorX& multipliers) {
-  std::vector<ContactForce> forces(contacts.size());
-  std::vector<double> moment_friction(contacts.size(), 0.0);
-  for (int r = 0; r < static_cast<int>(row_contact.size()); ++r) {
+SoleFriction contact_friction(const Contact& c, const Transform& body, const Ground& ground) {
+  if (c.kind != ContactKind::Sole) return {ground.friction(body.act_point(c.placement.translation).x()), 0.0};
+  return sole_friction(ground.friction(body.act_point(c.heel_point()).x()),
+                       ground.friction(body.act_point(c.toe_point()).x()), c.heel, c.toe);
+}
+
+void fill_contact_forces(const ContactSet& contacts, const ContactModes& modes, int rows, const int* row_contact,
+                         const RowKind* row_kind, const double* row_friction, const double* multipliers,
+                         std::vector<ContactForce>& forces, std::vector<double>& moment_friction) {
+  // Row by row: the multipliers and the coefficients of each contact's friction bound.
+  for (ContactForce& f : forces) f = ContactForce();
+  for (double& b : moment_friction) b = 0.0;
+  for (int r = 0; r < rows; ++r) {
     const int i = row_contact[r];
     ContactForce& f = forces[i];
     f.active = true;
@@ -106,13 +109,24 @@ std::vector<ContactForce> contact_forces(const ContactSet& contacts, const Conta
         break;
     }
   }
+  // Per contact: the friction bound (Eq. 10–11), and a sole's heel and toe forces (Eq. 19).
   for (int i = 0; i < contacts.size(); ++i) {
-    if (forces[i].active) apply_friction_bound(forces[i], modes[i], forces[i].friction, moment_friction[i]);
-    if (!forces[i].active || contacts[i].kind != ContactKind::Sole) continue;
+    if (!forces[i].active) continue;
+    apply_friction_bound(forces[i], modes[i], forces[i].friction, moment_friction[i]);
+    if (contacts[i].kind != ContactKind::Sole) continue;
     const HeelToeForces split = heel_toe_split(forces[i].normal, forces[i].moment, contacts[i].heel, contacts[i].toe);
     forces[i].heel = split.heel;
     forces[i].toe = split.toe;
   }
+}
+
+std::vector<ContactForce> contact_forces(const ContactSet& contacts, const ContactModes& modes,
+                                         const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
+                                         const std::vector<double>& row_friction, const VectorX& multipliers) {
+  std::vector<ContactForce> forces(contacts.size());
+  std::vector<double> moment_friction(contacts.size(), 0.0);
+  fill_contact_forces(contacts, modes, static_cast<int>(row_contact.size()), row_contact.data(), row_kind.data(),
+                      row_friction.data(), multipliers.data(), forces, moment_friction);
   return forces;
 }
 

@@ -28,8 +28,18 @@ ConstraintRows constraint_rows(const Model& model, const Data& data, const Conta
 std::string dependent_contacts(const MatrixX& a, const std::vector<int>& row_contact, const ContactSet& contacts,
                                double tolerance);
 
-// Contact forces (or impulses) per contact from row multipliers: normal, tangential (sliding: −s (a λ_n + b n_y)),
-// moment, and the heel/toe split of soles.
+// The coefficients of an active contact's friction bound at its body's placement `body`: the ground's K under a
+// point (b = 0); under a sole, each end's own ground (sole_friction).
+SoleFriction contact_friction(const Contact& contact, const Transform& body, const Ground& ground);
+
+// Contact forces (or impulses) per contact from the first `rows` row multipliers: normal, tangential (sliding:
+// −s (a λ_n + b n_y)), moment, and the heel/toe split of soles. `forces` and `moment_friction` (scratch) have one
+// entry per contact; no allocation (ConstrainedDynamics::solve uses it on its workspaces).
+void fill_contact_forces(const ContactSet& contacts, const ContactModes& modes, int rows, const int* row_contact,
+                         const RowKind* row_kind, const double* row_friction, const double* multipliers,
+                         std::vector<ContactForce>& forces, std::vector<double>& moment_friction);
+
+// The same into a new vector (reset-time users).
 std::vector<ContactForce> contact_forces(const ContactSet& contacts, const ContactModes& modes,
                                          const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
                                          const std::vector<double>& row_friction, const VectorX& multipliers);

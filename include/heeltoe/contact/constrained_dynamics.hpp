@@ -139,7 +139,7 @@ class ConstrainedDynamics {
   std::vector<int> row_contact_;
   std::vector<RowKind> row_kind_;
   std::vector<double> row_friction_;        // per row: its multiplier's coefficient in the friction bound
-  std::vector<double> moment_friction_;     // per contact: b of its bound (0 but for a sole across grounds)
+  std::vector<double> moment_friction_;     // per contact: b of its bound (scratch of the force computation)
   // Joint-space workspaces.
   MassMatrixFactor mass_factor_;    // M = Lᵀ L with the tree's sparsity (RBDA §6.5)
   bool factored_ = false;           // mass_factor_ holds the factor of factored_mass_ = M(factored_q_)
