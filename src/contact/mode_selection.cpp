@@ -137,8 +137,7 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
         }
       }
       for (int i = 0; i < n; ++i)
-        if (member[i] && modes[i].mode == proposed[i].mode &&
-            (modes[i].mode != ContactMode::Sliding || modes[i].slip_direction == proposed[i].slip_direction))
+        if (member[i] && modes[i].same_mode(proposed[i]))
           ++agreement;
     }
     // The least-violating solvable assignment, for best_effort.

@@ -96,6 +96,13 @@ void EventHandling::sample(double t, const std::vector<double>& x, SampleKind ki
   if (options_.on_sample) options_.on_sample(t, x.data(), kind);
 }
 
+SimulationResult EventHandling::finish(double t, const std::vector<double>& x) {
+  result_.state = x;
+  if (result_.reason == StopReason::EndTime) stop(StopReason::EndTime, t, "");
+  sample(result_.time, x, SampleKind::End);
+  return result_;
+}
+
 int EventHandling::pending_count() const {
   int n = 0;
   for (char p : pending_) n += p ? 1 : 0;

@@ -61,6 +61,9 @@ class EventHandling {
   void stop(StopReason reason, double t, const std::string& message);
 
   void sample(double t, const std::vector<double>& x, SampleKind kind) const;
+  // The run's result, ended at t in state x: the end time as the reason unless something stopped it before, and
+  // the last sample.
+  SimulationResult finish(double t, const std::vector<double>& x);
 
   // Guards of the current mode held in the dead band (contract point 4): they started within guard_zero_tolerance
   // of zero without a visible departure. Such a guard fires when it leaves the band on its firing side and is armed

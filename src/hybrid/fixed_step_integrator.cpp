@@ -94,12 +94,7 @@ SimulationResult simulate_fixed_step(HybridSystem& system, double t0, const std:
   result.time = t0;
   std::vector<double> x = x0;
   detail::EventHandling events(system, options, result);
-  auto finish = [&](double t) {
-    result.state = x;
-    if (result.reason == StopReason::EndTime) events.stop(StopReason::EndTime, t, "");
-    events.sample(result.time, x, SampleKind::End);
-    return result;
-  };
+  auto finish = [&](double t) { return events.finish(t, x); };
   if (!events.start(t0, x)) return finish(t0);
 
   LinearlyImplicitEuler method(system, result.stats, h);

@@ -68,7 +68,7 @@ Matrix3 pitch_rotation(double pitch) {
 // Same modes and slip directions (sticking anchors aside).
 bool same_modes(const ContactModes& a, const ContactModes& b) {
   for (std::size_t c = 0; c < a.size(); ++c)
-    if (a[c].mode != b[c].mode || a[c].slip_direction != b[c].slip_direction) return false;
+    if (!a[c].same_mode(b[c])) return false;
   return true;
 }
 
@@ -170,7 +170,7 @@ std::vector<double> Walker::initial_state() {
   proposed[stance_contact] = ContactState::sticking(0.0);
   anchor_sticking_contacts(*model_, *data_, contacts_, proposed, q_);
   modes_ = sensed_ = proposed;
-  sensing_ = false;
+  sense_at_ = std::numeric_limits<double>::infinity();
   project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
   rear_ = support_ = stance;
   phase_origin_ = s.start_time;
@@ -306,15 +306,16 @@ void Walker::build_guards() {
         // flat, so its heel and toe are at fixed offsets along x from its origin; each has its own edge.
         const ContactKinematics k = contact_kinematics(*model_, *data_, contacts_[c], ground_);
         const bool sole = contacts_[c].kind == ContactKind::Sole;
-        for (const double offset : sole ? std::vector<double>{contacts_[c].heel, contacts_[c].toe}
-                                        : std::vector<double>{0.0}) {
+        const double ends[2] = {contacts_[c].heel, contacts_[c].toe};
+        for (int e = 0; e < (sole ? 2 : 1); ++e) {
+          const double offset = sole ? ends[e] : 0.0;
           // (Looked up a micrometre ahead: a point that has just reached an edge belongs to the region beyond it.)
           const double x_end = k.position.x() + offset;
           const int region = ground_.region_index(x_end + 1e-6 * state.slip_direction);
           const int next = region + state.slip_direction;
           if (next < 0 || next >= ground_.nregions()) continue;
           const double edge = ground_.region(state.slip_direction > 0 ? next : region).x_begin;
-          const std::string who = !sole ? n : n + (offset == contacts_[c].heel ? " heel" : " toe");
+          const std::string who = !sole ? n : n + (e == 0 ? " heel" : " toe");
           guards_.push_back({GuardKind::RegionEdge, c, leg, edge,
                              who + " reaches the ground region at x = " + std::to_string(edge), offset});
         }
@@ -323,7 +324,7 @@ void Walker::build_guards() {
   }
   for (int i = 0; i < static_cast<int>(turnover_.size()); ++i)
     guards_.push_back({GuardKind::Turnover, i, -1, 0.0, "turnover: " + turnover_[i].frame});
-  if (sensing_) guards_.push_back({GuardKind::Sensing, -1, -1, 0.0, "the controller sees the contacts"});
+  if (sensing()) guards_.push_back({GuardKind::Sensing, -1, -1, 0.0, "the controller sees the contacts"});
 }
 
 double Walker::guard_scale(int guard) const {
@@ -465,7 +466,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     // The controller now sees the contacts as they are; the modes are chosen again below.
     if (g.kind == GuardKind::Sensing) {
       sensed_ = modes_;
-      sensing_ = false;
+      sense_at_ = std::numeric_limits<double>::infinity();
     }
   }
   outcome.condition = join(names, " & ");
@@ -556,7 +557,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
       }
       // A foot the impact map has decided (one of its contacts closed, or changed mode in the impact) keeps that.
       for (int c : family)
-        if (proposed[c].mode != modes_[c].mode || proposed[c].slip_direction != modes_[c].slip_direction)
+        if (!proposed[c].same_mode(modes_[c]))
           impact = true;
       if (impact) continue;
       int active = -1;
@@ -599,19 +600,16 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     const std::vector<int> candidates = touching_contacts(closing);
     // Two rules for the choice: the proposal (the proposed feet as proposed, a contact that starts to slide either
     // way), then anything; never a mode whose guard has just fired (a slip that has stopped does not go on).
-    auto same_state = [](const ContactState& a, const ContactState& b) {
-      return a.mode == b.mode && (a.mode != ContactMode::Sliding || a.slip_direction == b.slip_direction);
-    };
     const ModeRule not_crossed = [&](const ContactModes& m) {
       for (const auto& [c, state] : crossed)
-        if (same_state(m[c], state)) return false;
+        if (m[c].same_mode(state)) return false;
       return true;
     };
     const ModeRule as_proposed = [&](const ContactModes& m) {
       for (int c : forced) {
         const bool either_way = std::find(started_slipping.begin(), started_slipping.end(), c) !=
                                 started_slipping.end();
-        if (either_way ? m[c].mode != ContactMode::Sliding : !same_state(m[c], proposed[c])) return false;
+        if (either_way ? m[c].mode != ContactMode::Sliding : !m[c].same_mode(proposed[c])) return false;
       }
       return not_crossed(m);
     };
@@ -663,11 +661,10 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     if (!latched) {
       // The controller sees the modes at once.
       sensed_ = modes_;
-      sensing_ = false;
+      sense_at_ = std::numeric_limits<double>::infinity();
     } else if (!same_modes(sensed_, modes_)) {
       // It sees them sensing_delay later (or at the time already set, if its view was already stale).
-      if (!sensing_) sense_at_ = t + scenario_.sensing_delay;
-      sensing_ = true;
+      if (!sensing()) sense_at_ = t + scenario_.sensing_delay;
       std::ostringstream note;
       note << outcome.condition << " (the controller sees it at t = " << sense_at_ << " s)";
       outcome.condition = note.str();

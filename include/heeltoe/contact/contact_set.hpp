@@ -63,6 +63,10 @@ struct ContactState {
   static ContactState sticking(double anchor_x) { return {ContactMode::Sticking, 0, anchor_x}; }
   static ContactState sliding(int direction) { return {ContactMode::Sliding, direction, 0.0}; }
   bool active() const { return mode != ContactMode::Off; }
+  // The same mode (and, sliding, the same direction); anchors aside.
+  bool same_mode(const ContactState& o) const {
+    return mode == o.mode && (mode != ContactMode::Sliding || slip_direction == o.slip_direction);
+  }
 };
 
 // One ContactState per contact of a ContactSet, in the set's order.

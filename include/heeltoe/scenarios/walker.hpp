@@ -40,6 +40,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -190,8 +191,9 @@ class Walker : public HybridSystem {
   // The discrete mode.
   ContactModes modes_;
   ContactModes sensed_;                 // what the controller acts on
-  double sense_at_ = 0.0;               // when the controller sees modes_ (sensing_ true)
-  bool sensing_ = false;
+  // When the controller sees modes_ (+∞: it already does).
+  double sense_at_ = std::numeric_limits<double>::infinity();
+  bool sensing() const { return sense_at_ < std::numeric_limits<double>::infinity(); }
   int rear_ = 0, support_ = 0;
   double phase_origin_ = 0.0;
   std::vector<Guard> guards_;
