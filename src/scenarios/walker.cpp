@@ -175,10 +175,7 @@ std::vector<double> Walker::initial_state() {
   rear_ = support_ = stance;
   phase_origin_ = s.start_time;
   std::vector<double> x(2 * nv_);
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  store_state(x.data());
   solve(s.start_time, x.data());
   const ModeSelection selection = select_modes(s.start_time, proposed, touching_contacts());
   if (!selection.found)
@@ -186,20 +183,28 @@ std::vector<double> Walker::initial_state() {
                       diagnose(s.start_time, proposed, touching_contacts()));
   modes_ = sensed_ = selection.modes;
   project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  store_state(x.data());
   update_roles(s.start_time);
   build_guards();
   return x;
 }
 
-void Walker::solve(double t, const double* x) {
+void Walker::load_state(const double* x) {
   for (int i = 0; i < nv_; ++i) {
     q_[i] = x[i];
     v_[i] = x[nv_ + i];
   }
+}
+
+void Walker::store_state(double* x) const {
+  for (int i = 0; i < nv_; ++i) {
+    x[i] = q_[i];
+    x[nv_ + i] = v_[i];
+  }
+}
+
+void Walker::solve(double t, const double* x) {
+  load_state(x);
   // τ from the controller (Eq. 25–27, with or without feedback), then q̈ and the contact forces (Eq. 13/17).
   controller_torque(t, sensed_, tau_);
   dynamics_->solve(*data_, q_, v_, tau_, modes_, ground_, drift_);
@@ -416,10 +421,7 @@ std::string Walker::diagnose(double t, const ContactModes& proposed, const std::
   const ContactModes kept = modes_, kept_sensed = sensed_;
   modes_ = sensed_ = proposed;
   std::vector<double> x(2 * nv_);
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  store_state(x.data());
   try {
     solve(t, x.data());
     out << "; with the proposal:";
@@ -470,10 +472,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     }
   }
   outcome.condition = join(names, " & ");
-  for (int i = 0; i < nv_; ++i) {
-    q_[i] = x[i];
-    v_[i] = x[nv_ + i];
-  }
+  load_state(x);
   WalkEvent event;
   event.time = t;
   event.from = phase();
@@ -482,10 +481,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
 
   // The interpolated root state back onto the old mode's constraints.
   project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  store_state(x);
 
   // A turnover ends the run.
   for (int i : fired) {
@@ -533,10 +529,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     std::vector<int> forced;                                // contacts of the proposed feet (all but a stopped slip)
     std::vector<int> started_slipping;                      // … of which these start to slide (either way)
     std::vector<std::pair<int, ContactState>> crossed;      // the modes whose guard fired: never chosen again now
-    for (int i = 0; i < nv_; ++i) {
-      x[i] = q_[i];
-      x[nv_ + i] = v_[i];
-    }
+    store_state(x);
     solve(t, x);   // forces of the old mode at the (projected) root state
     for (int leg = 0; leg < 2; ++leg) {
       const int family[3] = {sole_[leg], heel_[leg], toe_[leg]};
@@ -672,10 +665,7 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     }
     update_roles(t);
   }
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  store_state(x);
   build_guards();
   forward_kinematics(*model_, *data_, q_, v_);
   event.to = phase();
@@ -688,15 +678,9 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
 
 bool Walker::project(double, double* x) {
   solved_ = solved_kinematics_ = false;
-  for (int i = 0; i < nv_; ++i) {
-    q_[i] = x[i];
-    v_[i] = x[nv_ + i];
-  }
+  load_state(x);
   project_to_constraints(*model_, *data_, contacts_, modes_, ground_, q_, v_);
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  store_state(x);
   return true;
 }
 

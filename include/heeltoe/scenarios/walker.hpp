@@ -141,6 +141,9 @@ class Walker : public HybridSystem {
     double offset = 0.0;  // RegionEdge: where along a flat sole the crossing point is (its heel or toe; 0: a point)
   };
 
+  // x = (q, v) into the workspaces q_, v_, and back.
+  void load_state(const double* x);
+  void store_state(double* x) const;
   // τ and the KKT solve at (t, q, v) in the current mode (data then holds kinematics at (q, v)).
   void solve(double t, const double* x);
   // The same for the integrators' calls (derivative, guards, sample), skipped when the last of these calls solved at
