@@ -26,13 +26,7 @@ struct BallOnGround {
 
 }  // namespace
 
-TEST_CASE("a point mass on the ground: stick, slide or lift as the forces say", "[contact]") {
-  BallOnGround b;
-  const double mass = b.mass, g = b.g, friction = b.friction;
-  Data& data = b.data;
-  const ContactSet& set = b.set;
-  ConstrainedDynamics& solver = b.solver;
-  const Ground& ground = b.ground;
+TEST_CASE_METHOD(BallOnGround, "a point mass on the ground: stick, slide or lift as the forces say", "[contact]") {
   const VectorX q = VectorX::Zero(2);
   VectorX v = VectorX::Zero(2), tau = VectorX::Zero(2);
   // At rest, no push: sticking.
@@ -91,13 +85,7 @@ TEST_CASE("a flat foot whose heel would pull rolls onto its toe", "[contact]") {
   CHECK(s.modes[toe].active());
 }
 
-TEST_CASE("mode selection evaluates a mode-dependent controller per trial assignment", "[contact]") {
-  BallOnGround b;
-  const double mass = b.mass, g = b.g, friction = b.friction;
-  Data& data = b.data;
-  const ContactSet& set = b.set;
-  ConstrainedDynamics& solver = b.solver;
-  const Ground& ground = b.ground;
+TEST_CASE_METHOD(BallOnGround, "mode selection evaluates a mode-dependent controller per trial assignment", "[contact]") {
   const VectorX q = VectorX::Zero(2), v = VectorX::Zero(2);
   // A push that only acts while the ball slides: sticking (no push) is consistent and preferred.
   int calls = 0;
@@ -119,13 +107,7 @@ TEST_CASE("mode selection evaluates a mode-dependent controller per trial assign
   CHECK(s.modes[0].slip_direction == 1);
 }
 
-TEST_CASE("a caller's rule leaves out the assignments it rejects", "[contact]") {
-  BallOnGround b;
-  const double mass = b.mass, g = b.g, friction = b.friction;
-  Data& data = b.data;
-  const ContactSet& set = b.set;
-  ConstrainedDynamics& solver = b.solver;
-  const Ground& ground = b.ground;
+TEST_CASE_METHOD(BallOnGround, "a caller's rule leaves out the assignments it rejects", "[contact]") {
   const VectorX q = VectorX::Zero(2), v = VectorX::Zero(2);
   VectorX tau = VectorX::Zero(2);
   tau << 0.5 * friction * mass * g, 0.0;   // inside the cone: sticking is the admissible choice

@@ -24,6 +24,17 @@ heeltoe::WalkScenario quiet_scenario(const std::string& name) {
   return s;
 }
 
+// A shipped free-fall scenario with D = 0 and tight tolerances, sampled every 5 ms: the conservation tests' set-up.
+heeltoe::WalkScenario undamped_scenario(const std::string& name) {
+  heeltoe::WalkScenario s = quiet_scenario(name);
+  s.override_damping = true;
+  s.damping = 0.0;
+  s.integrator.rtol = 1e-10;
+  s.integrator.atol = 1e-12;
+  s.integrator.sample_interval = 0.005;
+  return s;
+}
+
 // Samples of a run up to (and including the state just before) its first event.
 struct FirstFlight {
   std::vector<WalkSample> samples;
@@ -57,12 +68,7 @@ double total_energy(const WalkSample& s) { return s.kinetic + s.potential; }
 }  // namespace
 
 TEST_CASE("free fall of phase I' (Fig. 8), tau = 0, D = 0: energy conserved until the first event", "[walker]") {
-  heeltoe::WalkScenario s = quiet_scenario("maeba_free_fall_toe.scn");
-  s.override_damping = true;
-  s.damping = 0.0;
-  s.integrator.rtol = 1e-10;
-  s.integrator.atol = 1e-12;
-  s.integrator.sample_interval = 0.005;
+  heeltoe::WalkScenario s = undamped_scenario("maeba_free_fall_toe.scn");
   const FirstFlight f = until_first_event(s);
   INFO(f.run.simulation.message);
   REQUIRE(f.run.phases.front() == "I'");
@@ -81,13 +87,8 @@ TEST_CASE("free fall of phase I' (Fig. 8), tau = 0, D = 0: energy conserved unti
 
 TEST_CASE("free fall of phase III (Fig. 9) with f_t = 0: energy and horizontal momentum conserved", "[walker]") {
   SECTION("frictionless ground everywhere: both soles slide, horizontal momentum and energy conserved") {
-    heeltoe::WalkScenario s = quiet_scenario("maeba_free_fall_slide.scn");
+    heeltoe::WalkScenario s = undamped_scenario("maeba_free_fall_slide.scn");
     s.ground = {heeltoe::GroundRegion{0.0, 0.0, 0.0, "frictionless"}};
-    s.override_damping = true;
-    s.damping = 0.0;
-    s.integrator.rtol = 1e-10;
-    s.integrator.atol = 1e-12;
-    s.integrator.sample_interval = 0.005;
     const FirstFlight f = until_first_event(s);
     INFO(f.run.simulation.message);
     REQUIRE(f.samples.size() > 20);
@@ -114,12 +115,7 @@ TEST_CASE("free fall of phase III (Fig. 9) with f_t = 0: energy and horizontal m
     CHECK(energy_drift < 1e-6);
   }
   SECTION("the paper's reading: rear foot sticks, front foot slides without friction (phase III)") {
-    heeltoe::WalkScenario s = quiet_scenario("maeba_free_fall_slide.scn");
-    s.override_damping = true;
-    s.damping = 0.0;
-    s.integrator.rtol = 1e-10;
-    s.integrator.atol = 1e-12;
-    s.integrator.sample_interval = 0.005;
+    heeltoe::WalkScenario s = undamped_scenario("maeba_free_fall_slide.scn");
     const FirstFlight f = until_first_event(s);
     INFO(f.run.simulation.message);
     REQUIRE(f.run.phases.front() == "III");
