@@ -66,13 +66,17 @@ VectorX reported_contact_torque(const Model& model, Data& data, const VectorX& q
   return tau;
 }
 
+// The 9-link biped of seed 001 with its contact set (soles, heels, toes, head top) and a solver for it.
+struct BipedOnItsContacts {
+  const Model model = test::maeba_biped();
+  Data data{model};
+  const ContactSet set = test::maeba_contacts(model);
+  ConstrainedDynamics solver{model, set};
+};
+
 }  // namespace
 
-TEST_CASE("bordered-system forces agree with RNEA on random states and every mode combination", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "bordered-system forces agree with RNEA on random states and every mode combination", "[contact]") {
   const Ground ground(0.05, 0.5);
   std::mt19937 rng(11);
   const auto combinations = all_combinations(set);
@@ -101,11 +105,7 @@ TEST_CASE("bordered-system forces agree with RNEA on random states and every mod
   CHECK(solved == 1200);
 }
 
-TEST_CASE("a sole across two grounds: each end's force carries its own friction bound", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "a sole across two grounds: each end's force carries its own friction bound", "[contact]") {
   const int sole = set.index("right_sole");
   const Contact& c = set[sole];
   // One ground: K exactly, no moment term (Eq. 10–11 as printed).
@@ -143,11 +143,7 @@ TEST_CASE("a sole across two grounds: each end's force carries its own friction 
   }
 }
 
-TEST_CASE("constraint acceleration rows hold without drift control", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "constraint acceleration rows hold without drift control", "[contact]") {
   const Ground ground;
   std::mt19937 rng(5);
   const auto combinations = all_combinations(set);
@@ -199,11 +195,7 @@ TEST_CASE("Baumgarte drift control pulls the rows toward C = 0", "[contact]") {
   CHECK(ddq[1] == Approx(-100.0 * -0.002));
 }
 
-TEST_CASE("a sole sticking together with its own heel point is singular and named", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "a sole sticking together with its own heel point is singular and named", "[contact]") {
   const Ground ground;
   const VectorX q = test::maeba_standing(model);
   const VectorX v = VectorX::Zero(model.nv()), tau = VectorX::Zero(model.nv());
@@ -262,11 +254,7 @@ TEST_CASE("the heel/toe split sums to the normal force and reproduces the moment
   CHECK(s.toe == Approx(f / 2 + nx / L));
 }
 
-TEST_CASE("the biped standing on both soles: split forces carry its weight", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "the biped standing on both soles: split forces carry its weight", "[contact]") {
   const Ground ground;
   const VectorX q = test::maeba_standing(model);
   const VectorX v = VectorX::Zero(model.nv());
@@ -313,11 +301,7 @@ TEST_CASE("a point mass resting on the ground pushes with m g", "[contact]") {
   CHECK_FALSE(solver.force(0).active);
 }
 
-TEST_CASE("frictionless sliding sole without torque conserves horizontal momentum", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "frictionless sliding sole without torque conserves horizontal momentum", "[contact]") {
   const Ground ground(0.0, 0.0);
   std::mt19937 rng(21);
   auto momentum_x = [&](const VectorX& q, const VectorX& v) { return total_momentum(model, data, q, v)[3]; };
@@ -344,11 +328,7 @@ TEST_CASE("frictionless sliding sole without torque conserves horizontal momentu
   }
 }
 
-TEST_CASE("a KKT solve does not allocate", "[contact]") {
-  const Model model = test::maeba_biped();
-  Data data(model);
-  const ContactSet set = test::maeba_contacts(model);
-  ConstrainedDynamics solver(model, set);
+TEST_CASE_METHOD(BipedOnItsContacts, "a KKT solve does not allocate", "[contact]") {
   const Ground ground;
   std::mt19937 rng(2);
   const VectorX q = random_configuration(model, rng);
