@@ -9,6 +9,7 @@ int demo(int argc, char** argv);
 int gait(int argc, char** argv);
 int pd(int argc, char** argv);
 int walk(int argc, char** argv);
+int view(int argc, char** argv);
 
 // Only the reading and checking of a subcommand's options, as the subcommand does before it runs anything (throws
 // UsageError, or Error for a bad combination); for the command-line fuzzer.

@@ -22,6 +22,7 @@ const Command kCommands[] = {
     {"gait", heeltoe::cli::gait, "16-DOF biped: five-step gait through the IK, and its PD + gravity tracking (CSV)"},
     {"pd", heeltoe::cli::pd, "PD + gravity compensation runs of the paper's planar chains, --case i|ii|iii (CSV)"},
     {"walk", heeltoe::cli::walk, "run a walking scenario (default: the paper's) and write state and event CSV files"},
+    {"view", heeltoe::cli::view, "a run's state and event CSV files -> one HTML page that replays it in a browser"},
 };
 
 void usage(std::ostream& out) {

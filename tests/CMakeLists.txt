@@ -86,5 +86,64 @@ if(TARGET heeltoe_cli)
   target_compile_definitions(heeltoe_tests PRIVATE HEELTOE_CLI="$<TARGET_FILE:heeltoe_cli>")
 endif()
 
+# heeltoe view (docs/viewer.md): the replay code is tested in test_view.cpp; the page's own logic under node
+# (viewer_unit); and the page in Debian's headless Chromium (viewer_browser_*, web/viewer/test/browser.mjs) for the
+# shipped feedback run (its 20 s walk and slide, written by heeltoe walk here) and for the hand-made 3-D rows of
+# tests/view, its drawn feet against Pinocchio's kinematics of the CSV's rows (expected_feet.py). Without Chromium the
+# browser tests are skipped (exit 77); tools/test.sh installs it.
+if(TARGET heeltoe_view)
+  target_link_libraries(heeltoe_tests PRIVATE heeltoe_view)
+endif()
+if(HEELTOE_NODE)
+  add_test(NAME viewer_unit COMMAND ${HEELTOE_NODE} --test ${PROJECT_SOURCE_DIR}/web/viewer/test/unit.test.mjs)
+  set_tests_properties(viewer_unit PROPERTIES LABELS viewer)
+endif()
+if(HEELTOE_VIEWER AND TARGET heeltoe_cli)
+  set(view_out ${CMAKE_CURRENT_BINARY_DIR}/view)
+  file(MAKE_DIRECTORY ${view_out})
+  set(view_urdf ${PROJECT_SOURCE_DIR}/models/maeba_biped/maeba_biped.urdf)
+  set(view_soles --sole right_sole:right_sole:-0.5:1.0 --sole left_sole:left_sole:-0.5:1.0)
+  add_test(NAME viewer_run_feedback COMMAND heeltoe_cli walk --quiet
+    --scenario ${PROJECT_SOURCE_DIR}/scenarios/maeba_walk_feedback.scn WORKING_DIRECTORY ${view_out})
+  # No --scenario: the command finds the shipped scenario by the state file's name, and the events beside it.
+  add_test(NAME viewer_page_feedback COMMAND heeltoe_cli view maeba_walk_feedback_state.csv WORKING_DIRECTORY ${view_out})
+  add_test(NAME viewer_page_floating COMMAND heeltoe_cli view ${CMAKE_CURRENT_SOURCE_DIR}/view/floating_biped_state.csv
+    --scenario ${CMAKE_CURRENT_SOURCE_DIR}/view/floating_biped.scn -o ${view_out}/floating_biped.html)
+  set_tests_properties(viewer_run_feedback PROPERTIES FIXTURES_SETUP viewer_run_feedback LABELS viewer)
+  set_tests_properties(viewer_page_feedback PROPERTIES FIXTURES_REQUIRED viewer_run_feedback
+    FIXTURES_SETUP viewer_page_feedback LABELS viewer)
+  set_tests_properties(viewer_page_floating PROPERTIES FIXTURES_SETUP viewer_page_floating LABELS viewer)
+  foreach(run feedback floating)
+    set(expected "")
+    if(HEELTOE_PYTHON)
+      if(run STREQUAL feedback)
+        set(state ${view_out}/maeba_walk_feedback_state.csv)
+      else()
+        set(state ${CMAKE_CURRENT_SOURCE_DIR}/view/floating_biped_state.csv)
+      endif()
+      add_test(NAME viewer_feet_${run} COMMAND ${HEELTOE_PYTHON} ${PROJECT_SOURCE_DIR}/web/viewer/test/expected_feet.py
+        --urdf ${view_urdf} --state ${state} ${view_soles} --out ${view_out}/${run}_feet.json)
+      set_tests_properties(viewer_feet_${run} PROPERTIES FIXTURES_SETUP viewer_feet_${run} LABELS viewer)
+      if(run STREQUAL feedback)
+        set_tests_properties(viewer_feet_${run} PROPERTIES FIXTURES_REQUIRED viewer_run_feedback)
+      endif()
+      set(expected --expected ${view_out}/${run}_feet.json)
+    endif()
+    if(run STREQUAL feedback)
+      set(page ${view_out}/maeba_walk_feedback.html)
+    else()
+      set(page ${view_out}/floating_biped.html)
+    endif()
+    add_test(NAME viewer_browser_${run} COMMAND ${HEELTOE_NODE} ${PROJECT_SOURCE_DIR}/web/viewer/test/browser.mjs
+      --page ${page} ${expected} --modules ${HEELTOE_WEB_MODULES} --screenshot ${view_out}/${run}.png)
+    set(needs viewer_page_${run})
+    if(HEELTOE_PYTHON)
+      list(APPEND needs viewer_feet_${run})
+    endif()
+    set_tests_properties(viewer_browser_${run} PROPERTIES FIXTURES_REQUIRED "${needs}" SKIP_RETURN_CODE 77
+      LABELS viewer TIMEOUT 300)
+  endforeach()
+endif()
+
 # The layers that the build enforces: probes that must and must not compile against one layer's target (tests/layers).
 add_subdirectory(layers)

@@ -51,3 +51,19 @@ if(WITH_COMMAND)
     message(FATAL_ERROR "install test: the installed 'heeltoe demo' did not load the installed model: ${out}")
   endif()
 endif()
+
+# The installed `heeltoe view` needs no file beside it: its page (three.js and the viewer's script) is compiled in.
+if(WITH_COMMAND)
+  set(view_data ${CONSUMER_SOURCE}/../view)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${prefix}/bin/heeltoe view
+      ${view_data}/floating_biped_state.csv --scenario ${view_data}/floating_biped.scn -o ${WORK_DIR}/floating.html
+    WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "install test: the installed 'heeltoe view' failed (${rc}): ${err}")
+  endif()
+  file(READ ${WORK_DIR}/floating.html page LIMIT 4000000)
+  string(FIND "${page}" "id=\"heeltoe-replay\"" at)
+  if(at EQUAL -1 AND NOT out MATCHES "without its page")
+    message(FATAL_ERROR "install test: the installed 'heeltoe view' wrote no replay: ${out}")
+  endif()
+endif()

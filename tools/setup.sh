@@ -3,7 +3,9 @@
 #   tools/setup.sh [build-dir] [extra cmake arguments...]
 # Environment: HEELTOE_WITH_PYTHON=1 also prepares the Python environment with Pinocchio for the oracle tests and
 # the plotting scripts (in <build-dir>/venv); HEELTOE_WITH_FUZZ=1 also installs clang-14, its libFuzzer runtime and
-# OpenMP (which SUNDIALS' CMake package asks for) for tools/fuzz.sh.
+# OpenMP (which SUNDIALS' CMake package asks for) for tools/fuzz.sh; HEELTOE_WITH_BROWSER=1 also installs Debian's
+# chromium for the browser test of heeltoe view's page. The page's npm packages (three.js, esbuild, playwright-core)
+# go into <build-dir>/web (tools/web_env.sh), with Node.js and npm from Debian when the machine has no npm.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
@@ -12,6 +14,9 @@ shift || true
 # System packages, installed only when missing (HEELTOE_WITH_FUZZ=1 adds clang-14, libFuzzer, OpenMP).
 packages=(build-essential cmake ninja-build libeigen3-dev liburdfdom-dev libsundials-dev catch2 python3 python3-venv)
 [ "${HEELTOE_WITH_FUZZ:-0}" = "1" ] && packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+[ "${HEELTOE_WITH_BROWSER:-0}" = "1" ] && packages+=(chromium)
+# Node.js and npm for heeltoe view's page; a machine whose node came with its own npm keeps them.
+command -v npm > /dev/null 2>&1 || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -30,6 +35,10 @@ if [ "${HEELTOE_WITH_PYTHON:-0}" = "1" ]; then
   python="$(bash "$here/tools/python_env.sh" "$build/venv" | tail -n 1)"
   cmake_args+=("-DHEELTOE_PYTHON=$python")
 fi
+
+# heeltoe view's page: three.js and esbuild (and the browser test's playwright-core) from npm.
+bash "$here/tools/web_env.sh" "$build/web"
+cmake_args+=("-DHEELTOE_WEB_MODULES=$build/web/node_modules")
 
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}" "$@" >&2
 cmake --build "$build" -j "$(nproc)" >&2
