@@ -140,6 +140,7 @@ std::string replay_json(const Replay& r) {
   j.key("base"), j.value(r.base);
   j.key("scale"), j.value(r.scale);
   j.key("slope"), j.value(r.slope);
+  j.key("weight"), j.value(r.weight);
   j.key("ground"), j.open('[');
   for (std::size_t i = 0; i < r.ground.size(); ++i) {
     const GroundRegion& g = r.ground[i];

@@ -230,6 +230,7 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
   const ContactSet contacts = scenario_contacts(scenario, model);
   const Ground ground(scenario.ground);
   r.scale = robot_scale(model, data, contacts);
+  r.weight = model.total_mass() * scenario.gravity;
 
   // Drawn bodies: the moving bodies that are links of the URDF (not the planar base's massless carriers).
   std::vector<int> drawn_index(static_cast<std::size_t>(model.nbodies()), -1), drawn_body;

@@ -58,6 +58,7 @@ struct Replay {
   std::string base;                          // "planar" or "floating"
   double scale = 1.0;                        // the robot's size (m): the largest distance between its frames
   double slope = 0.0;                        // the scenario's slope (rad): the page tilts the ground by it
+  double weight = 0.0;                       // m g of the robot (N): the force arrows' scale
   std::vector<GroundRegion> ground;          // regions, as the scenario gives them
   std::vector<std::string> bodies;           // drawn links (one per moving body that is a URDF link)
   std::vector<ViewShape> shapes;

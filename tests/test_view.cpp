@@ -241,9 +241,8 @@ TEST_CASE("view: the command writes the page of a shipped run, finding its scena
   }
   CHECK_THAT(page, Contains("<script type=\"application/json\" id=\"heeltoe-replay\">{\"format\":\"heeltoe-replay-1\""));
   CHECK_THAT(page, Contains("\"events\":[{\"t\":0,\"from\":\"start\",\"to\":\"I\",\"condition\":\"initial state\"}"));
-  CHECK(page.find("http://") == std::string::npos);   // nothing fetched: no address in the page
-  CHECK(page.find("https://") == std::string::npos);
-  CHECK(page.find("<script src") == std::string::npos);
+  // Nothing to fetch: no script, style or image from elsewhere (the browser test also watches every request).
+  for (const char* outside : {"<script src", "<link", "<img", "https://"}) CHECK(page.find(outside) == std::string::npos);
 }
 
 TEST_CASE("view: a missing or malformed column, rows out of order, another robot's file: an error in words, no page",

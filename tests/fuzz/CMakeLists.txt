@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only; tools/fuzz.sh builds them in their own folder and runs each for a bounded time).
 # The library is compiled with -fsanitize=fuzzer-no-link,address,undefined (top-level CMakeLists.txt), each target
 # links -fsanitize=fuzzer,address,undefined.
-foreach(target urdf key_value dh csv_columns)
+foreach(target urdf key_value dh csv_columns csv_table)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE heeltoe heeltoe_flags)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

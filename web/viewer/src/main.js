@@ -152,6 +152,8 @@ class Scene {
     const L = this.L;
     this.arrows = data.contacts.map(() => {
       const arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, 0x000000, 0.08 * L, 0.04 * L);
+      // Drawn over the foot it starts under.
+      for (const part of [arrow.line, arrow.cone]) { part.material.depthTest = false; part.renderOrder = 7; }
       arrow.visible = false;
       this.world.add(arrow);
       return arrow;
@@ -200,7 +202,9 @@ class Scene {
       this.links[b].position.set(...pose.position);
       this.links[b].quaternion.set(...pose.quaternion);
     });
-    const forceScale = r.largestForce > 0 ? (0.5 * this.L) / r.largestForce : 0;
+    // The robot's weight is drawn 0.4 of its size long (impacts' peaks would dwarf every other force), at most 1.2.
+    const weight = r.data.weight > 0 ? r.data.weight : r.largestForce;
+    const forceScale = weight > 0 ? (0.4 * this.L) / weight : 0;
     r.contacts.forEach((_, c) => {
       const k = r.contactAt(where, c);
       const arrow = this.arrows[c], dot = this.dots[c];
@@ -211,7 +215,7 @@ class Scene {
       if (arrow.visible) {
         arrow.position.set(...k.point);
         arrow.setDirection(f.clone().normalize());
-        arrow.setLength(Math.max(magnitude * forceScale, 0.1 * this.L), 0.08 * this.L, 0.04 * this.L);
+        arrow.setLength(Math.min(1.2 * this.L, Math.max(magnitude * forceScale, 0.1 * this.L)), 0.08 * this.L, 0.04 * this.L);
         arrow.setColor(MODE_COLORS[k.mode]);
       }
       dot.visible = k.mode !== MODE.off;

@@ -1,6 +1,7 @@
 // The page of `heeltoe view` in a real headless Chromium (Debian's /usr/bin/chromium, driven by playwright-core; no
 // browser is downloaded). ctest runs it on the page of a shipped run (tests/CMakeLists.txt, viewer_browser_*):
-//   node browser.mjs --page RUN.html [--expected FEET.json] [--screenshot FILE.png] [--chromium PATH]
+//   node browser.mjs --page RUN.html [--expected FEET.json] [--screenshot FILE.png [--shot-at T]] [--chromium PATH]
+//                    [--modules DIR]   (the npm packages: playwright-core, pngjs)
 // Checks: the page loads without a console error or page error; the canvas is not blank (a screenshot whose pixels
 // are not all the background); frames advance while playing; the next-event step lands on the next event's time; the
 // drawn feet (read back through window.heeltoe.feet()) are where FEET.json — computed by Pinocchio from the CSV,
@@ -18,6 +19,7 @@ const option = (name, fallback) => {
 const page = option('--page');
 const expectedFile = option('--expected');
 const screenshot = option('--screenshot');
+const shotAt = option('--shot-at');
 const chromiumPath = option('--chromium', '/usr/bin/chromium');
 const modules = option('--modules');
 if (!page) {
@@ -68,7 +70,6 @@ try {
   // A frame that is not all background.
   await tab.waitForTimeout(300);
   const shot = await tab.locator('#view').screenshot();
-  if (screenshot) writeFileSync(screenshot, await tab.screenshot());
   const png = PNG.sync.read(shot);
   const background = [0xee, 0xf1, 0xf5];
   let differing = 0;
@@ -111,6 +112,12 @@ try {
       }
       check(worst <= 1e-6, `feet at t = ${instant.t} s: largest difference from ${expected.by} ${worst.toExponential(2)} m`);
     }
+  }
+  // The picture of the page (docs/img/viewer_feedback.png is one), at --shot-at T or at the start.
+  if (screenshot) {
+    await tab.evaluate((t) => { window.heeltoe.pause(); window.heeltoe.seek(t); }, shotAt === undefined ? 0 : Number(shotAt));
+    await tab.waitForTimeout(400);
+    writeFileSync(screenshot, await tab.screenshot());
   }
   for (const p of problems) console.log(`  ${p}`);
   check(problems.length === 0, `no console error, page error or outside request (${problems.length})`);
