@@ -9,6 +9,7 @@
 // (skipped) without a Chromium.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 const args = process.argv.slice(2);
@@ -30,7 +31,7 @@ if (!existsSync(chromiumPath)) {
   console.log(`no Chromium at ${chromiumPath} (tools/setup.sh installs Debian's with HEELTOE_WITH_BROWSER=1): skipped`);
   process.exit(77);
 }
-const require = createRequire(modules ? `${modules}/` : import.meta.url);
+const require = createRequire(modules ? `${resolve(modules)}/` : import.meta.url);
 const { chromium } = require('playwright-core');
 const { PNG } = require('pngjs');
 
@@ -53,7 +54,7 @@ try {
   tab.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
   tab.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   // The page must need nothing from outside: any request but the file itself is a failure.
-  const url = pathToFileURL(page).href;
+  const url = pathToFileURL(resolve(page)).href;
   tab.on('request', (r) => { if (r.url() !== url && !r.url().startsWith('data:') && !r.url().startsWith('blob:')) problems.push(`fetched ${r.url()}`); });
   const loadStart = Date.now();
   await tab.goto(url);
@@ -78,11 +79,12 @@ try {
   const share = differing / (png.width * png.height);
   check(share > 0.02, `the canvas shows the scene: ${(100 * share).toFixed(1)} % of ${png.width}×${png.height} pixels are not background`);
 
-  // Playing advances time and frames.
+  // Playing advances time and frames (polled: a loaded machine draws software WebGL slowly).
   const before = await tab.evaluate(() => ({ t: window.heeltoe.time(), frames: window.heeltoe.renderedFrames() }));
   await tab.evaluate(() => { window.heeltoe.seek(window.heeltoe.start); window.heeltoe.setSpeed(1); window.heeltoe.play(); });
-  await tab.waitForTimeout(700);
-  const after = await tab.evaluate(() => ({ t: window.heeltoe.time(), frames: window.heeltoe.renderedFrames(), playing: window.heeltoe.playing() }));
+  await tab.waitForFunction((f) => window.heeltoe.renderedFrames() > f + 3 && window.heeltoe.time() > window.heeltoe.start,
+    before.frames, { timeout: 20000 }).catch(() => {});
+  const after = await tab.evaluate(() => ({ t: window.heeltoe.time(), frames: window.heeltoe.renderedFrames() }));
   await tab.evaluate(() => window.heeltoe.pause());
   check(after.frames > before.frames + 3 && after.t > before.t, `playing advances: t ${before.t} → ${after.t} s, ${after.frames - before.frames} frames drawn`);
 
