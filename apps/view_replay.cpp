@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include "heeltoe/algorithms/center_of_mass.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/contact/contact_set.hpp"
@@ -113,6 +115,28 @@ void add_shapes(Replay& r, const Model& model, const ContactSet& contacts, const
   for (int b = 1; b < model.nbodies(); ++b) {
     const int drawn = drawn_index[static_cast<std::size_t>(b)];
     if (drawn < 0 || has_visual[static_cast<std::size_t>(b)]) continue;
+    // A last link of a chain whose mass is spread in all three directions (a box, a torso): the uniform box of its
+    // inertia (edges √(6 (I_j + I_k − I_i) / m) along its principal axes), at its centre of mass.
+    const Inertia& inertia = model.body_inertia(b);
+    if (model.children(b).empty() && inertia.mass > 0.0) {
+      const Eigen::SelfAdjointEigenSolver<Matrix3> principal(inertia.rotational);
+      const Vector3 I = principal.eigenvalues();
+      Vector3 edges;
+      for (int i = 0; i < 3; ++i)
+        edges[i] = std::sqrt(std::max(0.0, 6.0 * (I[(i + 1) % 3] + I[(i + 2) % 3] - I[i]) / inertia.mass));
+      if (edges.minCoeff() > 0.05 * edges.maxCoeff()) {
+        Matrix3 axes = principal.eigenvectors();
+        if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+        ViewShape s;
+        s.kind = "box";
+        s.body = drawn;
+        s.position = inertia.com;
+        s.rotation = Quaternion(axes).normalized();
+        s.size = edges;
+        r.shapes.push_back(s);
+        continue;
+      }
+    }
     std::vector<Vector3> ends;
     for (int child : model.children(b)) ends.push_back(model.joint_placement(child).translation);
     for (int f = 0; f < model.nframes(); ++f) {

@@ -168,7 +168,10 @@ class Scene {
       this.world.add(m);
       return m;
     });
-    this.com = new THREE.Mesh(new THREE.SphereGeometry(0.03 * L, 20, 14), new THREE.MeshBasicMaterial({ color: COM_COLOR }));
+    // The centre of mass is often inside a link: drawn over it.
+    this.com = new THREE.Mesh(new THREE.SphereGeometry(0.03 * L, 20, 14),
+      new THREE.MeshBasicMaterial({ color: COM_COLOR, depthTest: false }));
+    this.com.renderOrder = 8;
     this.comFoot = new THREE.Mesh(new THREE.CylinderGeometry(0.035 * L, 0.035 * L, 0.004 * L, 24),
       new THREE.MeshBasicMaterial({ color: COM_COLOR }));
     this.comFoot.rotation.x = Math.PI / 2;
