@@ -1,5 +1,6 @@
 // The page of a replay (view_replay.hpp): its data as JSON, put with the viewer's HTML, CSS and script (compiled into
 // the command from web/viewer at build time: viewer_assets.hpp) into one self-contained file.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>

@@ -5,10 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <map>
-#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
