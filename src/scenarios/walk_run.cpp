@@ -30,10 +30,10 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   WalkRunResult run;
-  Walker walker(scenario);
+  Walker walker(scenario, options.controller);
   const std::vector<double> x0 = walker.initial_state();
   run.phases.push_back(walker.phase());
-  const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg());
+  const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg(), x0.data());
 
   // Outputs (temporary files until the run succeeds).
   std::unique_ptr<CsvWriter> states, events;
@@ -109,7 +109,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     }
     if (reason == StopReason::EndTime) {
       events->number(run.simulation.time).text(walker.phase()).text("end").text("end time");
-      events->number(walker.heel_x(1 - walker.rear_leg()));
+      events->number(walker.heel_x(1 - walker.rear_leg(), run.simulation.state.data()));
       events->end_row();
     }
     events->commit();

@@ -17,6 +17,7 @@ struct WalkRunOptions {
   bool write_files = true;                                  // write scenario.state_csv / events_csv (if non-empty)
   std::function<void(const std::string& line)> progress;    // called about once per wall second (long runs)
   std::function<void(const WalkSample& sample)> on_sample;  // every sample (tests)
+  Controller* controller = nullptr;   // a user's controller instead of the scenario's (it must outlive the run)
 };
 
 struct WalkRunResult {

@@ -1,0 +1,37 @@
+// The witnesses of a contact mode: one typed scalar per way the mode can end, positive while it holds.
+//
+//   kind            of                          value                                         handler at zero
+//   Gap             a point in the air          its height above the ground (m)               impact map or landing
+//   HeelForce       an active sole              its heel force F_R (Eq. 19, N)                release (tip on toe)
+//   ToeForce        an active sole              its toe force F_F (N)                         release (tip on heel)
+//   NormalForce     an active point             its normal force λ_n (N)                      release
+//   FrictionMargin  a sticking contact          K λ_n − |λ_t| (N)                             slip
+//   Slip            a sliding contact           s ẋ, its slip speed along its direction (m/s) stick or slide on
+//   RegionEdge      a sliding contact           distance to the next ground region (m)        new friction bound
+//   Turnover        a turnover point            its height above the ground (m)               the run stops
+//
+// Every handler ends in the mode choice of the complementarity core (contact_simulator.hpp, "Resets"). Names are
+// typed here ("right_sole.heel gap", "left_sole F_R"); a scenario may render its own labels from kind and contact.
+#pragma once
+
+#include <string>
+
+namespace heeltoe {
+
+enum class WitnessKind { Gap, HeelForce, ToeForce, NormalForce, FrictionMargin, Slip, RegionEdge, Turnover };
+
+const char* to_string(WitnessKind kind);   // "gap", "heel force", …
+
+struct Witness {
+  WitnessKind kind = WitnessKind::Gap;
+  int index = -1;       // the contact (Turnover: the turnover point)
+  double edge = 0.0;    // RegionEdge: the boundary's world x (m)
+  double offset = 0.0;  // RegionEdge: where along a sliding sole the crossing point is (its heel or toe; 0: a point)
+  // Force witnesses are in newtons: their dead band after a reset is scaled to the robot's weight.
+  bool is_force() const {
+    return kind == WitnessKind::HeelForce || kind == WitnessKind::ToeForce || kind == WitnessKind::NormalForce ||
+           kind == WitnessKind::FrictionMargin;
+  }
+};
+
+}  // namespace heeltoe

@@ -1,0 +1,223 @@
+// The contact simulator's state and right-hand side: its construction, the initial state, the KKT solve behind
+// every integrator call, the touching test and the samples.
+#include "heeltoe/hybrid/contact_simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "heeltoe/algorithms/center_of_mass.hpp"
+#include "heeltoe/algorithms/energy.hpp"
+#include "heeltoe/algorithms/kinematics.hpp"
+#include "heeltoe/contact/contact_kinematics.hpp"
+#include "heeltoe/core/error.hpp"
+
+namespace heeltoe {
+
+ContactSimulatorOptions ContactSimulatorOptions::from(const IntegratorOptions& integrator, const DriftControl& drift,
+                                                      bool frictionless_impact) {
+  ContactSimulatorOptions o;
+  o.drift = drift;
+  o.frictionless_impact = frictionless_impact;
+  o.guard_zero_tolerance = integrator.guard_zero_tolerance;
+  o.guard_probe_time = integrator.guard_probe_time;
+  o.passage_step = integrator.passage_step;
+  o.max_passage_time = integrator.max_passage_time;
+  return o;
+}
+
+ContactSimulator::ContactSimulator(const Model& model, const ContactSet& contacts, const Ground& ground,
+                                   std::vector<TurnoverPoint> turnover, Controller& controller,
+                                   const ContactSimulatorOptions& options)
+    : model_(model),
+      contacts_(contacts),
+      ground_(ground),
+      turnover_(std::move(turnover)),
+      controller_(controller),
+      options_(options) {
+  if (model.nq() != model.nv())
+    throw ModelError("contact simulator: model '" + model.name() + "' has nq = " + std::to_string(model.nq()) +
+                     " != nv = " + std::to_string(model.nv()) + "; it simulates fixed and planar bases");
+  nv_ = model.nv();
+  data_ = std::make_unique<Data>(model);
+  dynamics_ = std::make_unique<ConstrainedDynamics>(model, contacts);
+  impact_ = std::make_unique<ImpactMap>(model, contacts);
+  // The feet: each sole with its heel and toe, each point that belongs to no sole.
+  for (int c = 0; c < contacts.size(); ++c) {
+    const Contact& k = contacts[c];
+    if (k.kind == ContactKind::Sole) families_.push_back({c, k.heel_contact, k.toe_contact, -1});
+    else if (k.sole < 0) families_.push_back({-1, -1, -1, c});
+  }
+  q_ = VectorX::Zero(nv_);
+  v_ = VectorX::Zero(nv_);
+  tau_ = VectorX::Zero(nv_);
+  solved_x_.assign(2 * nv_, 0.0);
+  probe_ = WitnessProbe(2 * nv_);
+  // 1e-6 of the weight per 1e-9 of the integrator's tolerance.
+  force_scale_ = 1e3 * model.total_mass() * model.gravity().norm();
+  modes_ = sensed_ = contacts.all_off();
+}
+
+ContactSimulator::~ContactSimulator() = default;
+
+std::vector<double> ContactSimulator::start(double t, const VectorX& q, const VectorX& v,
+                                            const ContactModes& proposed_modes) {
+  contacts_.check(proposed_modes, "ContactSimulator::start");
+  solved_ = solved_kinematics_ = false;
+  q_ = q;
+  v_ = v;
+  // The proposal's sticking contacts held where they are, the state on its constraints.
+  ContactModes proposed = proposed_modes;
+  anchor_sticking_contacts(model_, *data_, contacts_, proposed, q_);
+  modes_ = sensed_ = proposed;
+  project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  std::vector<double> x(2 * nv_);
+  store_state(x.data());
+  solve(t, x.data(), modes_);
+  // Every touching contact a candidate of the choice.
+  ContactModes chosen;
+  if (!choose_modes(t, proposed, touching_contacts(proposed), chosen))
+    throw SolverError("no consistent contact modes at the initial state: " +
+                      diagnose(t, proposed, touching_contacts(proposed)));
+  modes_ = sensed_ = chosen;
+  project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  store_state(x.data());
+  controller_.start(t, q_, v_, sensors());
+  rebuild_witnesses();
+  events_.clear();
+  return x;
+}
+
+void ContactSimulator::load_state(const double* x) {
+  for (int i = 0; i < nv_; ++i) {
+    q_[i] = x[i];
+    v_[i] = x[nv_ + i];
+  }
+}
+
+void ContactSimulator::store_state(double* x) const {
+  for (int i = 0; i < nv_; ++i) {
+    x[i] = q_[i];
+    x[nv_ + i] = v_[i];
+  }
+}
+
+void ContactSimulator::solve(double t, const double* x, const ContactModes& modes) {
+  load_state(x);
+  // τ from the controller, which sees the contacts committed at the last event (its sensors), then q̈ and the
+  // contact forces for `modes` (Eq. 13/17).
+  controller_.torque(t, q_, v_, sensors(), *data_, tau_);
+  dynamics_->solve(*data_, q_, v_, tau_, modes, ground_, options_.drift);
+  ++solves_;
+}
+
+void ContactSimulator::solve_once(double t, const double* x, bool kinematics) {
+  if (solved_ && (solved_kinematics_ || !kinematics) && std::memcmp(&t, &solved_t_, sizeof t) == 0 &&
+      std::memcmp(x, solved_x_.data(), sizeof(double) * solved_x_.size()) == 0)
+    return;
+  solved_ = solved_kinematics_ = false;
+  solve(t, x, modes_);
+  solved_t_ = t;
+  std::memcpy(solved_x_.data(), x, sizeof(double) * solved_x_.size());
+  solved_ = solved_kinematics_ = true;
+}
+
+void ContactSimulator::derivative(double t, const double* x, double* xdot) {
+  solve_once(t, x, false);
+  write_derivative(x, xdot);
+}
+
+void ContactSimulator::write_derivative(const double* x, double* xdot) const {
+  const VectorX& a = dynamics_->acceleration();
+  for (int i = 0; i < nv_; ++i) {
+    xdot[i] = x[nv_ + i];   // q̇ = v (fixed or planar base: nq = nv)
+    xdot[nv_ + i] = a[i];
+  }
+}
+
+std::vector<int> ContactSimulator::touching_contacts(const ContactModes& modes, const std::vector<int>& closing) const {
+  // A point touches when it is at the ground and not moving along its normal. A point whose gap witness has just
+  // fired touches whatever its normal velocity after the impact: the integrator saw it head into the ground (a
+  // separation of rounding size after the impact map's release must not let it sink unguarded).
+  auto touches = [&](int point) {
+    const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[point], ground_);
+    const bool closed = std::find(closing.begin(), closing.end(), point) != closing.end();
+    return k.gap <= kTouchGap && (closed || std::abs(k.normal_velocity) <= kTouchVelocity);
+  };
+  std::vector<int> touching;
+  for (const Family& f : families_) {
+    if (f.point >= 0) {
+      if (modes[f.point].active() || touches(f.point)) touching.push_back(f.point);
+      continue;
+    }
+    // A sole: the whole foot when it lies flat (or both its ends touch), else the ends that touch.
+    const bool heel = touches(f.heel), toe = touches(f.toe);
+    if (modes[f.sole].active() || (heel && toe)) {
+      touching.insert(touching.end(), {f.sole, f.heel, f.toe});
+    } else {
+      if (heel || modes[f.heel].active()) touching.push_back(f.heel);
+      if (toe || modes[f.toe].active()) touching.push_back(f.toe);
+    }
+  }
+  return touching;
+}
+
+std::string ContactSimulator::diagnose(double t, const ContactModes& proposed, const std::vector<int>& candidates) {
+  // The proposed assignment's forces, and the candidates' motion, for the message of a failed selection.
+  std::ostringstream out;
+  out << "proposed " << contacts_.describe(proposed) << "; candidates";
+  for (int c : candidates) out << " " << contacts_[c].name;
+  std::vector<double> x(2 * nv_);
+  store_state(x.data());
+  const VectorX q = q_, v = v_;
+  try {
+    solve(t, x.data(), proposed);
+    out << "; with the proposal:";
+    for (int c = 0; c < contacts_.size(); ++c) {
+      const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[c], ground_);
+      const ContactForce& f = dynamics_->force(c);
+      if (f.active) {
+        out << " " << contacts_[c].name << " f_n = " << f.normal << " N, f_t = " << f.tangential << " N";
+        if (contacts_[c].kind == ContactKind::Sole) out << ", F_R = " << f.heel << " N, F_F = " << f.toe << " N";
+        out << ", slip " << k.slip_velocity << " m/s;";
+      } else if (std::find(candidates.begin(), candidates.end(), c) != candidates.end()) {
+        out << " " << contacts_[c].name << " gap " << k.gap << " m, ż = " << k.normal_velocity << " m/s;";
+      }
+    }
+  } catch (const Error& e) {
+    out << "; the proposal's own solve fails: " << e.what();
+  }
+  q_ = q;
+  v_ = v;
+  solved_ = solved_kinematics_ = false;
+  return out.str();
+}
+
+bool ContactSimulator::project(double, double* x) {
+  solved_ = solved_kinematics_ = false;
+  load_state(x);
+  project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  store_state(x);
+  return true;
+}
+
+ContactSample ContactSimulator::sample(double t, const double* x) {
+  solve_once(t, x, true);
+  ContactSample s;
+  s.time = t;
+  s.q = q_;
+  s.v = v_;
+  s.forces = dynamics_->forces();
+  center_of_mass_velocity(model_, *data_, q_, v_);
+  s.com = data_->com;
+  s.com_velocity = data_->com_velocity;
+  s.kinetic = kinetic_energy(model_, *data_, q_, v_);
+  s.potential = potential_energy(model_, *data_, q_);
+  s.residual = constraint_residual(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  // The kinematics in data_ are now those of the calls above, no longer those of the solve.
+  solved_kinematics_ = false;
+  return s;
+}
+
+}  // namespace heeltoe
