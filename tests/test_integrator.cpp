@@ -174,6 +174,63 @@ TEST_CASE("a ball with restitution below 1 is Zeno: the run stops with a clear r
 
 namespace {
 
+// The same ball, able to step through its accumulation of impacts: at rest on the ground after the remaining
+// flights, whose total length is Σ 2 eᵏ v / g = 2 v / (g (1 − e)) from a bounce at upward speed v.
+class SettlingBall : public Ball {
+ public:
+  explicit SettlingBall(double restitution) : Ball(restitution), e_(restitution) {}
+  std::string mode_name() const override { return resting_ ? "rest" : "flight"; }
+  int guard_count() const override { return resting_ ? 0 : 1; }
+  void derivative(double t, const double* x, double* xdot) override {
+    Ball::derivative(t, x, xdot);
+    if (resting_) xdot[1] = 0.0;
+  }
+  ResetOutcome pass_accumulation(double t, double* x) override {
+    ResetOutcome out;
+    out.time_advanced = 2.0 * x[1] / (kGravity * (1.0 - e_));
+    settled_at = t + out.time_advanced;
+    out.condition = "impacts accumulate";
+    x[0] = x[1] = 0.0;
+    resting_ = true;
+    return out;
+  }
+
+ private:
+  double e_;
+  bool resting_ = false;
+
+ public:
+  double settled_at = 0.0;
+};
+
+}  // namespace
+
+TEST_CASE("a system that steps through its accumulation of impacts runs on past the Zeno point", "[hybrid]") {
+  const double height = 1.0, e = 0.5;
+  const double t1 = std::sqrt(2.0 * height / kGravity);
+  const double zeno_time = t1 * (1.0 + 2.0 * e / (1.0 - e));
+  for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::FixedStep}) {
+    SettlingBall ball(e);
+    IntegratorOptions o = precise(kind);
+    const SimulationResult r = heeltoe::simulate(ball, 0.0, {height, 0.0}, 10.0, o);
+    INFO(heeltoe::to_string(kind) << ": " << r.message);
+    REQUIRE(r.reason == StopReason::EndTime);
+    CHECK(r.time == 10.0);
+    CHECK(r.state[0] == 0.0);
+    // One event is the passage, logged with the system's condition, at the Zeno point's time after it.
+    REQUIRE(!r.events.empty());
+    const heeltoe::Event& last = r.events.back();
+    CHECK(last.condition == "impacts accumulate");
+    CHECK(last.to_mode == "rest");
+    CHECK(static_cast<int>(r.events.size()) > o.max_cascade);   // the bounces, then the passage
+    // The ball settles at the accumulation point of its flights (as in the Zeno test above: the fixed step's flights
+    // are O(h) short).
+    CHECK(ball.settled_at == Approx(zeno_time).margin(kind == IntegratorKind::Cvode ? 1e-3 : 50.0 * o.fixed_step));
+  }
+}
+
+namespace {
+
 // A ball thrown up through the line z = 1: it passes upward at t_up and downward at t_down.
 class ThroughLine : public HybridSystem {
  public:

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "heeltoe/scenarios/walk_run.hpp"
+#include "heeltoe/scenarios/walk_scenario_file.hpp"
 #include "shipped_scenario.hpp"
 
 namespace {
@@ -57,11 +58,26 @@ TEST_CASE("every shipped scenario ends as a simulation should, with both integra
   check_scenario(name, kind);
 }
 
-// Known limit (docs/hybrid.md): on the ice, a swing toe that grazes the ground departs at 1e-7 m/s; the fixed
-// step's projection after each step moves it by more than the witness's 1e-9 m band, so its gap witness fires
-// again and again until the Zeno limit. Runs, reports, and is allowed to fail until that is fixed.
-TEST_CASE("the feedback scenario with the fixed-step integrator", "[walker][scenarios][!mayfail]") {
+// On the ice a swing toe grazes the ground and departs at 1e-7 m/s; the fixed step's projection after each step
+// moves it by more than the witness's 1e-9 m band, so its gap witness fires again and again: impacts accumulate.
+// The simulator steps through each accumulation by time-stepping (HybridSystem::pass_accumulation), counts it as a
+// passage, and the run goes on to its turnover as CVODE's does.
+TEST_CASE("the feedback scenario with the fixed-step integrator steps through its accumulating impacts",
+          "[walker][scenarios]") {
   check_scenario("maeba_walk_feedback.scn", heeltoe::IntegratorKind::FixedStep);
+  heeltoe::WalkScenario scenario = test::quiet_scenario("maeba_walk_feedback.scn");
+  scenario.integrator.kind = heeltoe::IntegratorKind::FixedStep;
+  const heeltoe::WalkRunResult run = heeltoe::run_walk(scenario);
+  REQUIRE(run.turned_over);
+  int accumulations = 0;
+  for (const heeltoe::WalkEvent& e : run.events)
+    if (e.condition.find("impacts accumulate") != std::string::npos) {
+      ++accumulations;
+      CHECK(e.energy_after <= e.energy_before + 1.0);   // no jump across a 1e-4 s step
+    }
+  CHECK(accumulations >= 1);
+  CHECK(run.passages >= accumulations);
+  CHECK(run.events.back().time == Approx(19.69).margin(0.1));
 }
 
 // The Fig. 8 free fall: a limp leg whose toe lands on ground of friction ratio 10 meets Painlevé's paradox (sticking
@@ -102,4 +118,39 @@ TEST_CASE("the paper's scenario with the frictionless impact of Eq. 23 as printe
   CHECK(b.events[0].to.find("rear flat sticking") != std::string::npos);
   CHECK(a.turned_over);
   CHECK(a.events.back().time == Approx(b.events.back().time).margin(0.01));
+}
+
+TEST_CASE("the paper's scenario with f_K stopped once the floating foot attaches", "[walker][scenarios]") {
+  // Seed 001: f_K acts "until the floating foot attaches to the ground". The swing toe touches at the first event;
+  // from then on the knee force is off, the head force alone pulls, and the fall comes earlier.
+  heeltoe::WalkScenario literal = test::quiet_scenario("maeba_walk.scn");
+  const heeltoe::WalkScenario formula = literal;
+  literal.puppet.knee_force_until_contact = true;
+  heeltoe::Walker walker(literal);
+  const std::vector<double> x0 = walker.initial_state();
+  REQUIRE(walker.gait_controller() != nullptr);
+  CHECK(walker.gait_controller()->knee_force_on());
+  std::vector<bool> on_after_event;
+  heeltoe::IntegratorOptions options = literal.integrator;
+  options.on_event = [&](const heeltoe::Event&) { on_after_event.push_back(walker.gait_controller()->knee_force_on()); };
+  const heeltoe::SimulationResult run = heeltoe::simulate(walker, literal.start_time, x0, literal.end_time, options);
+  REQUIRE(run.reason == heeltoe::StopReason::SystemStop);   // a turnover
+  REQUIRE(on_after_event.size() >= 2);
+  // The first event is the swing toe's landing: f_K stops there and stays off (no new step follows).
+  CHECK(walker.events().front().condition == "left_sole.toe gap <= 0");
+  for (bool on : on_after_event) CHECK_FALSE(on);
+  // The formula's run turns over later: f_K keeps lifting the swing knee.
+  const heeltoe::WalkRunResult b = heeltoe::run_walk(formula);
+  REQUIRE(b.turned_over);
+  CHECK(walker.events().back().time < b.events.back().time - 0.05);
+}
+
+TEST_CASE("the knee force's literal reading belongs to the puppet input", "[walker][scenarios]") {
+  const std::string text = "[robot]\nurdf = " HEELTOE_MODELS_DIR "/maeba_biped/maeba_biped.urdf\n"
+                           "[controller]\ntype = feedback\nknee_force_acts = until_contact\n";
+  CHECK_THROWS_WITH(heeltoe::read_walk_scenario(heeltoe::KeyValueFile::parse(text, "x.scn")),
+                    Catch::Contains("[controller] knee_force_acts") && Catch::Contains("puppet"));
+  const std::string bad = "[robot]\nurdf = " HEELTOE_MODELS_DIR "/maeba_biped/maeba_biped.urdf\n"
+                          "[controller]\ntype = puppet\nknee_force_acts = sometimes\n";
+  CHECK_THROWS_WITH(heeltoe::read_walk_scenario(heeltoe::KeyValueFile::parse(bad, "x.scn")), Catch::Contains("expected one of"));
 }

@@ -2,6 +2,7 @@
 """Runs the paper's feed-forward walking scenario from a grid of initial postures (docs/results_maeba.md).
 
     python3 tools/sweep_maeba_posture.py [--heeltoe build/apps/heeltoe] [--scenario scenarios/maeba_walk.scn]
+                                         [--integrator cvode|fixed]
 
 The paper gives no initial joint angles. This varies the swing leg (hip flexion, knee bend, foot pitch) and the lean
 of the stance leg around the shipped posture, keeping everything else of the scenario (controller, K, d, g), and
@@ -22,6 +23,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--heeltoe", default=os.path.join(here, "build", "apps", "heeltoe"))
     p.add_argument("--scenario", default=os.path.join(here, "scenarios", "maeba_walk.scn"))
+    p.add_argument("--integrator", choices=["cvode", "fixed"], default=None,
+                   help="override the scenario's integrator (default: the scenario's)")
     a = p.parse_args()
     base = open(a.scenario).read()
     base = base.replace("urdf = ../models", "urdf = " + os.path.join(here, "models"))
@@ -38,7 +41,9 @@ def main():
             s = re.sub(r"q\.right_hip = .*", f"q.right_hip = {-lean}", s)
             open(path, "w").write(s)
             r = subprocess.run([a.heeltoe, "walk", "--scenario", path, "--state-csv", os.path.join(work, "s.csv"),
-                                "--events-csv", os.path.join(work, "e.csv")], capture_output=True, text=True)
+                                "--events-csv", os.path.join(work, "e.csv")]
+                               + (["--integrator", a.integrator] if a.integrator else []),
+                               capture_output=True, text=True)
             out = r.stdout + r.stderr
             counts["runs"] += 1
             if r.returncode != 0:

@@ -1,11 +1,16 @@
 #include "heeltoe/control/biped_gait_controller.hpp"
 
+#include "heeltoe/core/error.hpp"
+
 namespace heeltoe {
 
 BipedGaitController::BipedGaitController(const Model& model, const ContactSet& contacts, const BipedLayout& layout,
                                          const PuppetParameters& puppet, bool feedback,
                                          const WalkingFeedbackParameters& parameters, int stance_leg)
-    : stance_leg_(stance_leg), support_(stance_leg) {
+    : stance_leg_(stance_leg), support_(stance_leg), until_contact_(puppet.knee_force_until_contact) {
+  if (feedback && until_contact_)
+    throw ArgumentError("BipedGaitController: knee_force_until_contact is a reading of the puppet input alone, not "
+                        "of the feedback controller");
   if (feedback)
     feedback_ = std::make_unique<WalkingFeedbackController>(model, contacts, parameters, puppet, layout);
   else
@@ -28,7 +33,7 @@ void BipedGaitController::torque(double t, ConstVectorRef q, ConstVectorRef v, c
     context.swing = swing_;
     feedback_->torque(workspace, q, v, context, tau);
   } else {
-    puppet_->torque(workspace, q, t, phase_origin_, support_, tau);
+    puppet_->torque(workspace, q, t, phase_origin_, support_, tau, knee_force_on_);
   }
 }
 
@@ -40,6 +45,13 @@ void BipedGaitController::start(double t, ConstVectorRef, ConstVectorRef, const 
   const ContactModes& c = sensors.committed;
   const bool point = c[heel_[w]].active() || c[toe_[w]].active();
   swing_ = c[sole_[w]].active() ? SwingPhase::PushOff : point ? SwingPhase::ToeOff : SwingPhase::Air;
+  knee_force_on_ = true;
+  swing_was_airborne_ = !swing_touches(c);
+}
+
+bool BipedGaitController::swing_touches(const ContactModes& c) const {
+  const int w = 1 - support_;
+  return c[sole_[w]].active() || c[heel_[w]].active() || c[toe_[w]].active();
 }
 
 void BipedGaitController::on_event(double t, ConstVectorRef, ConstVectorRef, const ContactSensors& sensors) {
@@ -56,8 +68,16 @@ void BipedGaitController::on_event(double t, ConstVectorRef, ConstVectorRef, con
     if (mine && !other && support_ != leg) {
       support_ = leg;
       phase_origin_ = t;
+      // A new step: f_K acts on the new swing leg, which starts on the ground.
+      knee_force_on_ = true;
+      swing_was_airborne_ = false;
+      return;
     }
   }
+  // The literal reading: f_K stops once the floating foot, having been in the air, attaches to the ground.
+  if (!until_contact_) return;
+  if (!swing_touches(c)) swing_was_airborne_ = true;
+  else if (swing_was_airborne_) knee_force_on_ = false;
 }
 
 }  // namespace heeltoe

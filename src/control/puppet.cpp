@@ -69,7 +69,7 @@ void PuppetController::add_force(const Data& data, const std::vector<JointSign>&
 }
 
 void PuppetController::torque(Data& data, ConstVectorRef q, double t, double phase_origin, int support,
-                              Eigen::Ref<VectorX> tau) const {
+                              Eigen::Ref<VectorX> tau, bool knee_force) const {
   check_vector(q, model_.nq(), "q", "PuppetController::torque");
   if (tau.size() != model_.nv())
     throw ArgumentError("PuppetController::torque: tau has size " + std::to_string(tau.size()) + ", expected " +
@@ -77,11 +77,11 @@ void PuppetController::torque(Data& data, ConstVectorRef q, double t, double pha
   if (support != 0 && support != 1)
     throw ArgumentError("PuppetController::torque: support leg " + std::to_string(support) + " is not 0 or 1");
   forward_kinematics(model_, data, q);
-  torque_from_kinematics(data, t, phase_origin, support, tau);
+  torque_from_kinematics(data, t, phase_origin, support, tau, knee_force);
 }
 
 void PuppetController::torque_from_kinematics(const Data& data, double t, double phase_origin, int support,
-                                              Eigen::Ref<VectorX> tau) const {
+                                              Eigen::Ref<VectorX> tau, bool knee_force) const {
   if (tau.size() != model_.nv())
     throw ArgumentError("PuppetController::torque: tau has size " + std::to_string(tau.size()) + ", expected " +
                         std::to_string(model_.nv()));
@@ -89,7 +89,7 @@ void PuppetController::torque_from_kinematics(const Data& data, double t, double
     throw ArgumentError("PuppetController::torque: support leg " + std::to_string(support) + " is not 0 or 1");
   tau.setZero();
   // Eq. 25: τ = J_Kᵀ f_K + J_Hᵀ f_H.
-  add_force(data, knee_joints_[support], knee_frame_[support], knee_force(t, phase_origin), tau);
+  if (knee_force) add_force(data, knee_joints_[support], knee_frame_[support], this->knee_force(t, phase_origin), tau);
   add_force(data, head_joints_[support], head_frame_[support], parameters_.head_force, tau);
 }
 

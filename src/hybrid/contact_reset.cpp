@@ -160,12 +160,15 @@ int ContactSimulator::pass_through(double& t, const ContactModes& proposed, Cont
     controller_.torque(t, q_, v_, sensors(), *data_, tau_);
     dynamics_->solve(*data_, q_, v_, tau_, none, ground_);
     v_ += h * dynamics_->acceleration();
-    forward_kinematics(model_, *data_, q_);
+    // The contacts of the step (Jean's index set): every point whose gap, predicted over the step at its velocity
+    // now, closes — so that an impact within the step is taken at its start, never after a penetration.
+    forward_kinematics(model_, *data_, q_, v_);
     std::vector<int> closing;
-    for (int c = 0; c < contacts_.size(); ++c)
-      if (contacts_[c].kind == ContactKind::Point &&
-          contact_kinematics(model_, *data_, contacts_[c], ground_).gap <= kTouchGap)
-        closing.push_back(c);
+    for (int c = 0; c < contacts_.size(); ++c) {
+      if (contacts_[c].kind != ContactKind::Point) continue;
+      const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[c], ground_);
+      if (k.gap + h * std::min(k.normal_velocity, 0.0) <= kTouchGap) closing.push_back(c);
+    }
     modes = impact_->apply(*data_, q_, v_, modes, closing, ground_).modes;
     q_ += h * v_;   // fixed or planar base: q̇ = v
     t += h;
@@ -183,6 +186,44 @@ int ContactSimulator::pass_through(double& t, const ContactModes& proposed, Cont
   throw SolverError("contact simulator: no consistent contact modes after " + std::to_string(max_steps) +
                     " time-stepping steps (" + std::to_string(max_steps * h) + " s) from t = " +
                     std::to_string(t - max_steps * h) + " s; last contacts [" + contacts_.describe(modes) + "]");
+}
+
+ResetOutcome ContactSimulator::pass_accumulation(double t, double* x) {
+  // Impacts accumulating (a foot rocking heel–toe ever faster, two feet see-sawing): the same Moreau time-stepping
+  // as Painlevé's rule, whose steps take every impact within a step at once, until a mode holds; then the
+  // controller's hook. Nothing changes when the time-stepping itself fails.
+  ResetOutcome outcome;
+  solved_ = solved_kinematics_ = false;
+  load_state(x);
+  ContactEvent event;
+  event.time = t;
+  event.before = modes_;
+  event.energy_before = kinetic_energy(model_, *data_, q_, v_);
+  const VectorX q = q_, v = v_;
+  double t_after = t;
+  ContactModes chosen;
+  try {
+    event.passage_steps = pass_through(t_after, modes_, chosen);
+  } catch (const SolverError&) {
+    q_ = q;
+    v_ = v;
+    return outcome;
+  }
+  ++passages_;
+  modes_ = sensed_ = chosen;
+  project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  controller_.on_event(t_after, q_, v_, sensors());
+  store_state(x);
+  rebuild_witnesses();
+  event.time_advanced = outcome.time_advanced = t_after - t;
+  event.after = modes_;
+  event.energy_after = kinetic_energy(model_, *data_, q_, v_);
+  events_.push_back(event);
+  std::ostringstream why;
+  why << "impacts accumulate: " << event.passage_steps << " time-stepping steps through " << event.time_advanced
+      << " s";
+  outcome.condition = why.str();
+  return outcome;
 }
 
 int ContactSimulator::choose_after_event(double& t, const std::vector<int>& closing) {

@@ -173,6 +173,16 @@ bool EventHandling::reset_and_cascade(double& t, std::vector<double>& x, std::ve
     if (depth > options_.max_cascade) {
       // Resets that keep changing the state while a guard heads straight back to its firing side: events pile up
       // at one instant (Zeno). A reset that changes nothing, or leaves a guard beyond the band: a wrong mode.
+      if (state_changed && !beyond_band_ && pass_accumulation(t, x)) {
+        // Events piling up at one instant, stepped through by the system (contract point 5).
+        fired = guards_on_firing_side(t, x);
+        if (fired.empty()) {
+          sample(t, x, SampleKind::AfterEvent);
+          return true;
+        }
+        depth = -1;
+        continue;
+      }
       if (state_changed && !beyond_band_) {
         stop(StopReason::Zeno, t,
              std::to_string(options_.max_cascade + 1) + " events within 0 s at one instant: guard(s) '" +
@@ -214,6 +224,16 @@ bool EventHandling::reset_and_cascade(double& t, std::vector<double>& x, std::ve
     while (static_cast<int>(recent_event_times_.size()) > options_.zeno_event_count) recent_event_times_.pop_front();
     if (static_cast<int>(recent_event_times_.size()) == options_.zeno_event_count &&
         t - recent_event_times_.front() <= options_.zeno_window) {
+      // Impacts accumulating: the system may step through the accumulation (contract point 5), else Zeno.
+      if (pass_accumulation(t, x)) {
+        fired = guards_on_firing_side(t, x);
+        if (fired.empty()) {
+          sample(t, x, SampleKind::AfterEvent);
+          return true;
+        }
+        depth = -1;
+        continue;
+      }
       sample(t, x, SampleKind::AfterEvent);
       std::ostringstream why;
       why << options_.zeno_event_count << " events within " << (t - recent_event_times_.front())
@@ -234,6 +254,23 @@ bool EventHandling::reset_and_cascade(double& t, std::vector<double>& x, std::ve
       return true;
     }
   }
+}
+
+bool EventHandling::pass_accumulation(double& t, std::vector<double>& x) {
+  Event event;
+  event.time = t;
+  event.from_mode = system_.mode_name();
+  event.cascade = true;
+  const ResetOutcome outcome = system_.pass_accumulation(t, x.data());
+  if (!(outcome.time_advanced > 0.0)) return false;
+  ++result_.stats.resets;
+  t += outcome.time_advanced;
+  recent_event_times_.clear();
+  event.to_mode = system_.mode_name();
+  event.condition = outcome.condition;
+  result_.events.push_back(event);
+  if (options_.on_event) options_.on_event(result_.events.back());
+  return true;
 }
 
 bool EventHandling::start(double& t, std::vector<double>& x) {

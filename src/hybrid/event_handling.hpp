@@ -83,6 +83,9 @@ class EventHandling {
  private:
   // The guards on their firing side at (t, x), after probing those near zero (contract point 4); sets pending_.
   std::vector<int> guards_on_firing_side(double t, const std::vector<double>& x);
+  // Offers the system to step through accumulating events (HybridSystem::pass_accumulation); true if it did (t, x
+  // moved, the event logged).
+  bool pass_accumulation(double& t, std::vector<double>& x);
   // Runs reset() and the cascade that may follow; returns false if the run stops.
   bool reset_and_cascade(double& t, std::vector<double>& x, std::vector<int> fired, bool cascade);
 

@@ -155,6 +155,10 @@ void read_controller(const KeyValueFile& f, WalkScenario& s) {
     s.puppet.head_force = vector3(f, "controller", "head_force", s.puppet.head_force);
     s.puppet.knee_force_joints = integers(f, "controller", "knee_force_joints", s.puppet.knee_force_joints);
     s.puppet.head_force_joints = integers(f, "controller", "head_force_joints", s.puppet.head_force_joints);
+    s.puppet.knee_force_until_contact =
+        choice(f, "controller", "knee_force_acts", "always", {"always", "until_contact"}) == "until_contact";
+    if (s.puppet.knee_force_until_contact && s.controller == ControllerKind::Feedback)
+      f.fail("controller", "knee_force_acts", "'until_contact' is a reading of the puppet input (type = puppet)");
   }
 
   // [feedback]: every gain and target of WalkingFeedbackParameters, by its field name.

@@ -215,6 +215,23 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
     event.condition += passage.str();
   }
   outcome.condition = event.condition;
+  log_event(event, leg, x);
+  return outcome;
+}
+
+ResetOutcome Walker::pass_accumulation(double t, double* x) {
+  WalkEvent event;
+  event.time = t;
+  event.from = phase();
+  ResetOutcome outcome = simulator_->pass_accumulation(t, x);
+  if (!(outcome.time_advanced > 0.0)) return outcome;
+  event.condition = outcome.condition;
+  log_event(event, -1, x);
+  return outcome;
+}
+
+void Walker::log_event(WalkEvent& event, int leg, const double* x) {
+  const ContactEvent& done = simulator_->events().back();
   event.energy_before = done.energy_before;
   event.energy_after = done.energy_after;
   // The roles after the event (IV → I swaps them); a turnover keeps them.
@@ -223,7 +240,6 @@ ResetOutcome Walker::reset(double t, double* x, const std::vector<int>& fired) {
   event.heel_x = heel_x(done.turnover || leg < 0 ? 1 - rear_ : leg, x);
   event.rear_leg = rear_leg_name();
   events_.push_back(event);
-  return outcome;
 }
 
 double Walker::heel_x(int leg, const double* x) const {

@@ -8,7 +8,9 @@
 //              into phase IV), and T is that event's time;
 //   feedback   WalkingFeedbackController::on_event: the support passes when the swing sole, down flat, sticks.
 // At the start the support is the scenario's stance leg and, with feedback, the other foot starts its swing as it
-// stands (flat: push-off; on its heel or toe: toe-off; in the air: air).
+// stands (flat: push-off; on its heel or toe: toe-off; in the air: air). With
+// PuppetParameters::knee_force_until_contact (the puppet input only), f_K stops at the first event that commits a
+// contact of the swing foot after it has been in the air, and acts again from the next step.
 #pragma once
 
 #include <memory>
@@ -36,6 +38,7 @@ class BipedGaitController final : public Controller {
   int support_leg() const { return support_; }
   double phase_origin() const { return phase_origin_; }
   SwingPhase swing_phase() const { return swing_; }
+  bool knee_force_on() const { return knee_force_on_; }
 
  private:
   std::unique_ptr<PuppetController> puppet_;
@@ -45,6 +48,10 @@ class BipedGaitController final : public Controller {
   int support_ = 0;
   double phase_origin_ = 0.0;
   SwingPhase swing_ = SwingPhase::Air;
+  bool until_contact_ = false;     // PuppetParameters::knee_force_until_contact
+  bool swing_was_airborne_ = false;
+  bool knee_force_on_ = true;
+  bool swing_touches(const ContactModes& committed) const;
 };
 
 }  // namespace heeltoe

@@ -37,6 +37,10 @@ struct PuppetParameters {
   Vector3 head_force = Vector3(0.49, 0.0, 4.8);               // f_H (N), world axes
   std::vector<int> knee_force_joints = {0, 1, 2, 3};          // paper joint numbers carrying f_K
   std::vector<int> head_force_joints = {0, 1, 2, 6, 7, 8};    // paper joint numbers carrying f_H
+  // Seed 001 says f_K acts "until the floating foot attaches to the ground": read literally, f_K stops when the
+  // swing foot, having left the ground, touches it again, and starts again with the next step (T). false: Eq. 26
+  // as a formula, f_K at every t (the default reading; docs/results_maeba.md compares the two).
+  bool knee_force_until_contact = false;
 };
 
 class PuppetController {
@@ -48,11 +52,13 @@ class PuppetController {
 
   // Eq. 25 at time t: joint torques (nv; zero on the base coordinates) with leg `support` (0 or 1) supporting and
   // phase origin T = phase_origin. Runs forward_kinematics(q) on data. Does not allocate.
-  void torque(Data& data, ConstVectorRef q, double t, double phase_origin, int support, Eigen::Ref<VectorX> tau) const;
+  // knee_force = false leaves f_K out (the literal reading once the swing foot has attached).
+  void torque(Data& data, ConstVectorRef q, double t, double phase_origin, int support, Eigen::Ref<VectorX> tau,
+              bool knee_force = true) const;
   // The same from the placements of a forward_kinematics already run on data at q (a caller that needs the
   // kinematics anyway, such as the walking feedback controller). Does not allocate.
   void torque_from_kinematics(const Data& data, double t, double phase_origin, int support,
-                              Eigen::Ref<VectorX> tau) const;
+                              Eigen::Ref<VectorX> tau, bool knee_force = true) const;
 
   // f_K(t) of Eq. 26 (N, world axes).
   Vector3 knee_force(double t, double phase_origin) const;

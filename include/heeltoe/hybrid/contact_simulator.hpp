@@ -22,7 +22,8 @@
 // 20–24) or land at rest; the modes of the touching contacts are the first admissible assignment of the
 // complementarity core whose witnesses hold under the look-ahead (witness_probe.hpp); where none holds, Painlevé's
 // rule steps through the instant by Moreau's time-stepping (ResetOutcome::time_advanced); then the controller's
-// event hook; the event is logged, typed (ContactEvent).
+// event hook; the event is logged, typed (ContactEvent). Accumulating impacts (the integrator's Zeno test) are
+// stepped through the same way (pass_accumulation).
 #pragma once
 
 #include <memory>
@@ -108,6 +109,8 @@ class ContactSimulator : public HybridSystem {
   void guards(double t, const double* x, double* g) override;
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
   bool project(double t, double* x) override;
+  // Accumulating impacts: Moreau's time-stepping through them (as Painlevé's rule), counted as a passage.
+  ResetOutcome pass_accumulation(double t, double* x) override;
 
   // "right_sole.heel gap", "left_sole F_R", "turnover: head", …
   std::string describe(const Witness& witness) const;

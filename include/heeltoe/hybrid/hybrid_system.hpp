@@ -43,7 +43,10 @@
 // 5. Chattering and Zeno behaviour. More than zeno_event_count events within zeno_window seconds (stick/slip
 //    toggling, a ball bouncing ever lower) end the run with StopReason::Zeno and the time; so does exceeding
 //    max_events. A guard with a double root (a foot grazing the ground) can be missed by a long step: cap the step
-//    with IntegratorOptions::max_step.
+//    with IntegratorOptions::max_step. Before it stops for Zeno behaviour, the integrator offers the system
+//    pass_accumulation(): a system that can step through the accumulation by a method of its own (time-stepping,
+//    whose steps treat every impact within a step at once) does so and reports the time it took, as a passage
+//    (point 7); the run goes on from there, and stops as Zeno only if the system cannot.
 //
 // 7. Passages. Where no mode is consistent (rigid contact with Coulomb friction can have none: Painlevé's paradox)
 //    reset() may step the state through the instant by a method of its own (time-stepping) and report the time it
@@ -107,6 +110,11 @@ class HybridSystem {
   // false if the system has no constraints to project onto. CVODE calls it after every step when
   // IntegratorOptions::project_every_step is set.
   virtual bool project(double /*t*/, double* /*x*/) { return false; }
+
+  // Optional (contract point 5): events accumulate at (t, x). Step through the accumulation, changing x and the
+  // mode, and report time_advanced > 0 and a condition; or leave both untouched (time_advanced = 0: the run stops
+  // as Zeno behaviour).
+  virtual ResetOutcome pass_accumulation(double /*t*/, double* /*x*/) { return {}; }
 };
 
 }  // namespace heeltoe

@@ -64,6 +64,7 @@ class Walker : public HybridSystem {
   void guards(double t, const double* x, double* g) override { simulator_->guards(t, x, g); }
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
   bool project(double t, double* x) override { return simulator_->project(t, x); }
+  ResetOutcome pass_accumulation(double t, double* x) override;
 
   // The current phase name and rear leg ("right"/"left"; "none" for a robot that is not the biped).
   std::string phase() const;
@@ -98,6 +99,8 @@ class Walker : public HybridSystem {
   // proposed sticking.
   void place_on_stance_foot(VectorX& q, ContactModes& proposed) const;
   bool biped() const { return feet_.sole[0] >= 0; }
+  // The event just logged by the simulator, in the paper's names (energies, roles after it, heel position).
+  void log_event(WalkEvent& event, int leg, const double* x);
 
   WalkScenario scenario_;
   std::unique_ptr<Model> model_;
