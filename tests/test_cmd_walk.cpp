@@ -138,17 +138,17 @@ TEST_CASE("heeltoe walk: a failed run says why, exits non-zero and writes nothin
   const std::string states = kOut + "/cli_walk_failed_state.csv", events = kOut + "/cli_walk_failed_events.csv";
   std::remove(states.c_str());
   std::remove(events.c_str());
-  // Two events within 100 s count as Zeno behaviour for this scenario: the run must stop and write nothing.
+  // At most two events for this scenario (it has six): the run must stop and write nothing.
   const std::string scenario = kOut + "/cli_walk_zeno.scn";
   {
     std::string text = slurp(HEELTOE_MODELS_DIR "/../scenarios/maeba_walk.scn");
     text.replace(text.find("urdf = ../models"), 16, std::string("urdf = ") + HEELTOE_MODELS_DIR);
-    text.replace(text.find("[run]"), 5, "[run]\nzeno_events = 2\nzeno_window = 100");
+    text.replace(text.find("[run]"), 5, "[run]\nmax_events = 2");
     std::ofstream(scenario) << text;
   }
   CHECK(run(kOut, "walk --scenario " + scenario + " --state-csv " + states + " --events-csv " + events) == 1);
   const std::string log = slurp(kOut + "/cmd_walk.log");
-  CHECK(log.find("the run failed: Zeno behaviour") != std::string::npos);
+  CHECK(log.find("the run failed: too many events") != std::string::npos);
   CHECK(log.find("no output written") != std::string::npos);
   CHECK_FALSE(exists(states));
   CHECK_FALSE(exists(events));
