@@ -301,3 +301,19 @@ TEST_CASE("CVODE with a projection after every step: same run, smaller drift", "
     CHECK(std::abs(a.events[k].time - b.events[k].time) < 1e-6);
   }
 }
+
+TEST_CASE("the puppet's support passes only to a foot that has just come down flat", "[walker][controller]") {
+  // Two flat feet unloading in turn (the rear heel lifts, then the front one) must not swap the support back and
+  // forth: the front foot was already flat and sticking, so the rear heel's lifting (→ IV) does not hand it the
+  // support. This posture of the posture sweep cascaded eight times at 3.45 s while they did.
+  heeltoe::WalkScenario s = test::quiet_scenario("maeba_walk.scn");
+  s.joint_angles["left_hip"] = -10.0 * M_PI / 180.0;
+  s.joint_angles["left_knee"] = 40.0 * M_PI / 180.0;
+  s.joint_angles["left_ankle"] = (-10.0 + 10.0 - 40.0) * M_PI / 180.0;
+  s.joint_angles["right_ankle"] = 0.0;
+  s.joint_angles["right_hip"] = 0.0;
+  const heeltoe::WalkRunResult run = heeltoe::run_walk(s);
+  INFO(run.simulation.message);
+  CHECK(run.succeeded);
+  CHECK(run.turned_over);
+}

@@ -47,6 +47,7 @@ void BipedGaitController::start(double t, ConstVectorRef, ConstVectorRef, const 
   swing_ = c[sole_[w]].active() ? SwingPhase::PushOff : point ? SwingPhase::ToeOff : SwingPhase::Air;
   knee_force_on_ = true;
   swing_was_airborne_ = !swing_touches(c);
+  for (int leg = 0; leg < 2; ++leg) was_flat_sticking_[leg] = c[sole_[leg]].mode == ContactMode::Sticking;
 }
 
 bool BipedGaitController::swing_touches(const ContactModes& c) const {
@@ -60,11 +61,18 @@ void BipedGaitController::on_event(double t, ConstVectorRef, ConstVectorRef, con
     if (feedback_->on_event(sensors.committed, support_, swing_)) phase_origin_ = t;
     return;
   }
-  // Puppet: the support passes to the foot that is flat and sticking while the other is not (entry into IV).
+  // Puppet: the support passes to a foot that has just come down flat and sticking while the other is not (the
+  // entry into IV). A foot that was already flat and sticking does not take it when the other one lifts its heel:
+  // the support would otherwise swap back and forth as two flat feet unload in turn.
   const ContactModes& c = sensors.committed;
+  bool flat_sticking[2];
+  for (int leg = 0; leg < 2; ++leg) flat_sticking[leg] = c[sole_[leg]].mode == ContactMode::Sticking;
+  const bool was[2] = {was_flat_sticking_[0], was_flat_sticking_[1]};
+  was_flat_sticking_[0] = flat_sticking[0];
+  was_flat_sticking_[1] = flat_sticking[1];
   for (int leg = 0; leg < 2; ++leg) {
-    const bool mine = c[sole_[leg]].mode == ContactMode::Sticking;
-    const bool other = c[sole_[1 - leg]].mode == ContactMode::Sticking;
+    const bool mine = flat_sticking[leg] && !was[leg];
+    const bool other = flat_sticking[1 - leg];
     if (mine && !other && support_ != leg) {
       support_ = leg;
       phase_origin_ = t;

@@ -4,8 +4,8 @@
 //
 // Its discrete state — the support leg, the phase origin T of Eq. 26 and, with feedback, the swing foot's
 // SwingPhase — changes only in the hooks, from the contacts committed at events:
-//   puppet     the support passes to a leg whose sole becomes flat and sticking while the other's is not (the entry
-//              into phase IV), and T is that event's time;
+//   puppet     the support passes to a leg whose sole becomes flat and sticking (it was not at the last commit)
+//              while the other's is not (the entry into phase IV), and T is that event's time;
 //   feedback   WalkingFeedbackController::on_event: the support passes when the swing sole, down flat, sticks.
 // At the start the support is the scenario's stance leg and, with feedback, the other foot starts its swing as it
 // stands (flat: push-off; on its heel or toe: toe-off; in the air: air). With
@@ -51,6 +51,7 @@ class BipedGaitController final : public Controller {
   bool until_contact_ = false;     // PuppetParameters::knee_force_until_contact
   bool swing_was_airborne_ = false;
   bool knee_force_on_ = true;
+  bool was_flat_sticking_[2] = {false, false};   // each sole's sticking at the last commit (the puppet's rule)
   bool swing_touches(const ContactModes& committed) const;
 };
 
