@@ -79,7 +79,7 @@ TEST_CASE("walking scenario files: feedback parameters by name, ground regions, 
   CHECK(error_of(std::string(kMinimal) + "[controller]\ntype = pid\n") ==
         "bad.scn:4: [controller] type: expected one of puppet, zero, feedback, got 'pid'");
   CHECK(error_of(std::string(kMinimal) + "[physics]\ndamping = -1\n") ==
-        "bad.scn:4: [physics] damping: must be non-negative (N m s/rad)");
+        "bad.scn:4: [physics] damping: must be in [0, 1e+12] (N m s/rad, as for a URDF's joints), got -1");
   CHECK(error_of(std::string(kMinimal) + "[ground]\nregion = 5 0\n") ==
         "bad.scn:4: [ground] region: expected 'x_begin height friction [name]'");
   CHECK(error_of(std::string(kMinimal) + "[ground]\nregion = 5 0 0.1\nregion = 4 0 0.1\n") ==

@@ -1,7 +1,10 @@
 #include "heeltoe/scenarios/walk_scenario_file.hpp"
 
 #include <cmath>
+#include <map>
 #include <sstream>
+
+#include "heeltoe/scenarios/walk_scenario_limits.hpp"
 
 namespace heeltoe {
 
@@ -20,26 +23,59 @@ std::string choice(const KeyValueFile& f, const std::string& section, const std:
   f.fail(section, key, "expected one of " + list + ", got '" + value + "'");
 }
 
-// A number that must satisfy `ok`, with `what` in the message.
-double checked(const KeyValueFile& f, const std::string& section, const std::string& key, double fallback,
-               bool (*ok)(double), const char* what) {
-  const double v = f.number(section, key, fallback);
-  if (!ok(v)) f.fail(section, key, std::string("must be ") + what);
+// "must be in [lo, hi] (why), got x".
+std::string out_of(const WalkLimit& limit, double x) {
+  std::ostringstream m;
+  m << "must be in [" << limit.lo << ", " << limit.hi << "] (" << limit.why << "), got " << x;
+  return m.str();
+}
+
+// An entry's number (times `scale`, e.g. degrees to radians) within `limit`.
+double bounded_of(const KeyValueFile& f, const KeyValueFile::Entry& e, const WalkLimit& limit, double scale = 1.0) {
+  const double v = f.number_of(e) * scale;
+  if (!(v >= limit.lo && v <= limit.hi)) f.fail(e, out_of(limit, v));
   return v;
 }
 
-bool positive(double v) { return v > 0.0; }
-bool non_negative(double v) { return v >= 0.0; }
-bool any(double) { return true; }
+// A key's number within `limit`, or `fallback` when the key is absent.
+double bounded(const KeyValueFile& f, const std::string& section, const std::string& key, double fallback,
+               const WalkLimit& limit) {
+  const double v = f.number(section, key, fallback);
+  if (!(v >= limit.lo && v <= limit.hi)) f.fail(section, key, out_of(limit, v));
+  return v;
+}
 
-std::vector<int> integers(const KeyValueFile& f, const std::string& section, const std::string& key,
-                          const std::vector<int>& fallback) {
+// A whole number within `limit`, or `fallback`.
+long bounded_whole(const KeyValueFile& f, const std::string& section, const std::string& key, long fallback,
+                   const WalkLimit& limit) {
+  const long v = f.integer(section, key, static_cast<int>(fallback));
+  if (!(v >= limit.lo && v <= limit.hi)) f.fail(section, key, out_of(limit, static_cast<double>(v)));
+  return v;
+}
+
+// Each of `values` within `limit` (a list key: knee_force, base …).
+void check_each(const KeyValueFile& f, const std::string& section, const std::string& key, const Vector3& values,
+                const WalkLimit& limit) {
+  for (int i = 0; i < 3; ++i)
+    if (!(values[i] >= limit.lo && values[i] <= limit.hi)) f.fail(section, key, out_of(limit, values[i]));
+}
+
+// The paper's joint numbers of a force (seed 001 Fig. 4: 0 … 8, as BipedLayout::paper_joint numbers them).
+std::vector<int> joint_numbers(const KeyValueFile& f, const std::string& section, const std::string& key,
+                               const std::vector<int>& fallback, const BipedLayout& layout) {
   if (!f.has(section, key)) return fallback;
   const auto values = f.numbers(section, key);
   std::vector<int> out;
   for (double v : values) {
-    if (v != std::floor(v)) f.fail(section, key, "expected integers");
+    if (v != std::floor(v) || std::abs(v) > 1e9) f.fail(section, key, "expected integers");
     out.push_back(static_cast<int>(v));
+    try {
+      layout.paper_joint(out.back(), 0);
+    } catch (const ArgumentError&) {
+      std::ostringstream m;
+      m << "joint number " << out.back() << " is not one of the paper's 0 ... 8";
+      f.fail(section, key, m.str());
+    }
   }
   return out;
 }
@@ -67,6 +103,9 @@ static void read_contacts(const KeyValueFile& f, WalkScenario& s) {
       KeyValueFile::Entry numbers = e;
       numbers.value = tokens[2] + " " + tokens[3];
       const auto v = f.numbers_of(numbers, 2);
+      for (double x : v)
+        if (!(x >= walk_limits::kPosition.lo && x <= walk_limits::kPosition.hi))
+          f.fail(e, out_of(walk_limits::kPosition, x));
       if (!(v[0] < v[1])) f.fail(e, "the heel must be behind the toe (HEEL < TOE)");
       c.kind = ContactKind::Sole;
       c.heel = v[0];
@@ -89,8 +128,8 @@ namespace {
 void read_ground(const KeyValueFile& f, WalkScenario& s) {
   // [ground]: the first region, then `region = x_begin height friction [name]` in increasing x.
   GroundRegion first;
-  first.height = f.number("ground", "height", 0.0);
-  first.friction = checked(f, "ground", "friction", 0.5, non_negative, "non-negative");
+  first.height = bounded(f, "ground", "height", 0.0, walk_limits::kPosition);
+  first.friction = bounded(f, "ground", "friction", 0.5, walk_limits::kFriction);
   first.name = f.text("ground", "name", "");
   s.ground = {first};
   for (const auto& e : f.entries("ground", "region")) {
@@ -108,7 +147,10 @@ void read_ground(const KeyValueFile& f, WalkScenario& s) {
     r.height = v[1];
     r.friction = v[2];
     if (tokens.size() == 4) r.name = tokens[3];
-    if (r.friction < 0.0) f.fail(e, "friction must be non-negative");
+    const std::pair<double, const WalkLimit*> checks[] = {
+        {r.x_begin, &walk_limits::kPosition}, {r.height, &walk_limits::kPosition}, {r.friction, &walk_limits::kFriction}};
+    for (const auto& [x, limit] : checks)
+      if (!(x >= limit->lo && x <= limit->hi)) f.fail(e, out_of(*limit, x));
     if (s.ground.size() > 1 && !(r.x_begin > s.ground.back().x_begin)) f.fail(e, "x_begin must increase");
     s.ground.push_back(r);
   }
@@ -126,19 +168,33 @@ void read_initial(const KeyValueFile& f, WalkScenario& s) {
                                         : StanceContact::Heel;
   const std::string unit = choice(f, "initial", "angle_unit", "deg", {"deg", "rad"});
   const double angle_scale = unit == "deg" ? kDegree : 1.0;
-  s.stance_x = f.number("initial", "x", 0.0);
+  s.stance_x = bounded(f, "initial", "x", 0.0, walk_limits::kPosition);
   s.stance_pitch = f.number("initial", "pitch", 0.0) * angle_scale;
+  if (!(std::abs(s.stance_pitch) <= walk_limits::kAngle.hi))
+    f.fail("initial", "pitch", out_of(walk_limits::kAngle, s.stance_pitch));
   if (f.has("initial", "base")) {
     s.base_given = true;
     s.base_pose = vector3(f, "initial", "base", s.base_pose);
     s.base_pose[2] *= angle_scale;
+    check_each(f, "initial", "base", Vector3(s.base_pose[0], s.base_pose[1], 0.0), walk_limits::kPosition);
+    check_each(f, "initial", "base", Vector3(0.0, 0.0, s.base_pose[2]), walk_limits::kAngle);
     s.base_rate = vector3(f, "initial", "base_rate", s.base_rate);
     s.base_rate[2] *= angle_scale;
+    check_each(f, "initial", "base_rate", s.base_rate, walk_limits::kRate);
   } else if (!s.biped) {
     f.fail("initial", "base", "missing: a robot other than the biped is placed by 'base = x z pitch'");
   }
-  for (const auto& e : f.entries("initial", "q.")) s.joint_angles[e.key.substr(2)] = f.number_of(e) * angle_scale;
-  for (const auto& e : f.entries("initial", "v.")) s.joint_rates[e.key.substr(2)] = f.number_of(e) * angle_scale;
+  // q.<joint> and v.<joint>: once each (the key-value file allows repeated keys only where a reader asks).
+  const std::pair<const char*, std::map<std::string, double>*> joints[] = {{"q.", &s.joint_angles},
+                                                                          {"v.", &s.joint_rates}};
+  for (const auto& [prefix, values] : joints) {
+    const WalkLimit& limit = values == &s.joint_angles ? walk_limits::kAngle : walk_limits::kRate;
+    for (const auto& e : f.entries("initial", prefix)) {
+      const std::string joint = e.key.substr(2);
+      if (values->count(joint)) f.fail(e, "given twice");
+      (*values)[joint] = bounded_of(f, e, limit, angle_scale);
+    }
+  }
 
 }
 
@@ -150,11 +206,15 @@ void read_controller(const KeyValueFile& f, WalkScenario& s) {
                  : controller == "feedback" ? ControllerKind::Feedback
                                             : ControllerKind::Zero;
   if (s.controller != ControllerKind::Zero) {
-    s.puppet.period = checked(f, "controller", "period", s.puppet.period, positive, "positive (s)");
+    s.puppet.period = bounded(f, "controller", "period", s.puppet.period, walk_limits::kPuppetPeriod);
     s.puppet.knee_force_amplitude = vector3(f, "controller", "knee_force", s.puppet.knee_force_amplitude);
+    check_each(f, "controller", "knee_force", s.puppet.knee_force_amplitude, walk_limits::kForce);
     s.puppet.head_force = vector3(f, "controller", "head_force", s.puppet.head_force);
-    s.puppet.knee_force_joints = integers(f, "controller", "knee_force_joints", s.puppet.knee_force_joints);
-    s.puppet.head_force_joints = integers(f, "controller", "head_force_joints", s.puppet.head_force_joints);
+    check_each(f, "controller", "head_force", s.puppet.head_force, walk_limits::kForce);
+    s.puppet.knee_force_joints =
+        joint_numbers(f, "controller", "knee_force_joints", s.puppet.knee_force_joints, s.layout);
+    s.puppet.head_force_joints =
+        joint_numbers(f, "controller", "head_force_joints", s.puppet.head_force_joints, s.layout);
   }
 
   // [feedback]: every gain and target of WalkingFeedbackParameters, by its field name.
@@ -179,7 +239,7 @@ void read_controller(const KeyValueFile& f, WalkScenario& s) {
         {"landing_pitch", &p.landing_pitch}, {"foot_stiffness", &p.foot_stiffness},
         {"foot_damping", &p.foot_damping}, {"push_off_torque", &p.push_off_torque},
         {"toe_push_torque", &p.toe_push_torque}, {"puppet_gain", &p.puppet_gain}};
-    for (const auto& [key, value] : fields) *value = f.number("feedback", key, *value);
+    for (const auto& [key, value] : fields) *value = bounded(f, "feedback", key, *value, walk_limits::kFeedbackValue);
     if (!(p.swing_duration > 0.0)) f.fail("feedback", "swing_duration", "must be positive (s)");
     if (!(p.hip_ahead_blend > 0.0)) f.fail("feedback", "hip_ahead_blend", "must be positive (m)");
     if (!(p.leg_segment > 0.0)) f.fail("feedback", "leg_segment", "must be positive (m)");
@@ -191,25 +251,30 @@ void read_controller(const KeyValueFile& f, WalkScenario& s) {
 // [run] and [output].
 void read_run(const KeyValueFile& f, WalkScenario& s) {
   // [run]
-  s.start_time = f.number("run", "start", 0.0);
-  s.end_time = f.number("run", "end", s.end_time);
+  s.start_time = bounded(f, "run", "start", 0.0, walk_limits::kTime);
+  s.end_time = bounded(f, "run", "end", s.end_time, walk_limits::kTime);
   if (!(s.end_time >= s.start_time)) f.fail("run", "end", "must not be before start");
   IntegratorOptions& o = s.integrator;
   const std::string integrator = choice(f, "run", "integrator", "cvode", {"cvode", "fixed"});
   o.kind = parse_integrator_kind(integrator, f.source());
-  o.rtol = checked(f, "run", "rtol", o.rtol, positive, "positive");
-  o.atol = checked(f, "run", "atol", o.atol, positive, "positive");
+  o.rtol = bounded(f, "run", "rtol", o.rtol, walk_limits::kRelativeTolerance);
+  o.atol = bounded(f, "run", "atol", o.atol, walk_limits::kAbsoluteTolerance);
+  // max_step and sample_interval: 0 (or, as before, a negative max_step) for none.
   o.max_step = f.number("run", "max_step", o.max_step);
-  o.fixed_step = checked(f, "run", "fixed_step", o.fixed_step, positive, "positive (s)");
-  o.jacobian_refresh = f.integer("run", "jacobian_refresh", o.jacobian_refresh);
-  if (o.jacobian_refresh < 1) f.fail("run", "jacobian_refresh", "must be at least 1");
-  o.sample_interval = checked(f, "run", "sample_interval", o.sample_interval, any, "a number");
+  if (o.max_step > 0.0) o.max_step = bounded(f, "run", "max_step", o.max_step, walk_limits::kMaxStep);
+  o.fixed_step = bounded(f, "run", "fixed_step", o.fixed_step, walk_limits::kFixedStep);
+  o.jacobian_refresh =
+      static_cast<int>(bounded_whole(f, "run", "jacobian_refresh", o.jacobian_refresh, walk_limits::kJacobianRefresh));
+  o.sample_interval = f.number("run", "sample_interval", o.sample_interval);
+  if (o.sample_interval != 0.0)
+    o.sample_interval = bounded(f, "run", "sample_interval", o.sample_interval, walk_limits::kSampleInterval);
   o.project_every_step = f.boolean("run", "project_every_step", o.project_every_step);
-  o.event_time_tolerance = checked(f, "run", "event_time_tolerance", o.event_time_tolerance, positive, "positive (s)");
-  o.zeno_event_count = f.integer("run", "zeno_events", o.zeno_event_count);
-  if (o.zeno_event_count < 2) f.fail("run", "zeno_events", "must be at least 2");
-  o.zeno_window = checked(f, "run", "zeno_window", o.zeno_window, positive, "positive (s)");
-  o.max_events = f.integer("run", "max_events", static_cast<int>(o.max_events));
+  o.event_time_tolerance =
+      bounded(f, "run", "event_time_tolerance", o.event_time_tolerance, walk_limits::kEventTimeTolerance);
+  o.zeno_event_count =
+      static_cast<int>(bounded_whole(f, "run", "zeno_events", o.zeno_event_count, walk_limits::kZenoEvents));
+  o.zeno_window = bounded(f, "run", "zeno_window", o.zeno_window, walk_limits::kZenoWindow);
+  o.max_events = bounded_whole(f, "run", "max_events", o.max_events, walk_limits::kMaxEvents);
 
   // [output]: paths relative to the working folder.
   s.state_csv = f.text("output", "state_csv", s.state_csv);
@@ -227,8 +292,8 @@ WalkScenario read_walk_scenario(const KeyValueFile& f) {
   // [robot]
   s.urdf = f.path("robot", "urdf", "");
   if (s.urdf.empty()) throw ScenarioError(f.source() + ": [robot] urdf: missing (a required key)");
-  s.sole_heel = f.number("robot", "sole_heel", s.sole_heel);
-  s.sole_toe = f.number("robot", "sole_toe", s.sole_toe);
+  s.sole_heel = bounded(f, "robot", "sole_heel", s.sole_heel, walk_limits::kPosition);
+  s.sole_toe = bounded(f, "robot", "sole_toe", s.sole_toe, walk_limits::kPosition);
   if (!(s.sole_heel < s.sole_toe)) f.fail("robot", "sole_toe", "must be greater than sole_heel");
   s.biped = f.boolean("robot", "biped", true);
   read_contacts(f, s);
@@ -239,12 +304,12 @@ WalkScenario read_walk_scenario(const KeyValueFile& f) {
   }
 
   // [physics]
-  s.gravity = checked(f, "physics", "gravity", s.gravity, positive, "positive (m/s²)");
+  s.gravity = bounded(f, "physics", "gravity", s.gravity, walk_limits::kGravity);
   s.slope = f.number("physics", "slope", 0.0) * kDegree;
   if (!(std::abs(s.slope) < 0.5 * M_PI)) f.fail("physics", "slope", "must be between -90 and 90 (degrees)");
   s.override_damping = f.has("physics", "damping");
-  s.damping = checked(f, "physics", "damping", s.damping, non_negative, "non-negative (N m s/rad)");
-  s.drift_rate = checked(f, "physics", "drift_rate", s.drift_rate, non_negative, "non-negative (1/s)");
+  s.damping = bounded(f, "physics", "damping", s.damping, walk_limits::kDamping);
+  s.drift_rate = bounded(f, "physics", "drift_rate", s.drift_rate, walk_limits::kDriftRate);
   s.frictionless_impact = choice(f, "physics", "impact", "coulomb", {"coulomb", "frictionless"}) == "frictionless";
 
   read_ground(f, s);
