@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "heeltoe/io/csv_writer.hpp"
+#include "heeltoe/io/output_files.hpp"
 
 namespace heeltoe {
 
@@ -26,6 +27,64 @@ std::vector<std::string> state_columns(const Walker& walker) {
   return columns;
 }
 
+namespace {
+
+// The run's two CSV files, checked and opened before it starts (temporary files until both are complete).
+struct WalkOutputs {
+  std::unique_ptr<CsvWriter> states, events;
+};
+
+WalkOutputs open_outputs(const WalkScenario& scenario, const Walker& walker, bool write_files) {
+  const bool write_states = write_files && !scenario.state_csv.empty();
+  const bool write_events = write_files && !scenario.events_csv.empty();
+  OutputPlan plan;
+  plan.input(scenario.source, "the scenario");
+  plan.input(scenario.urdf, "[robot] urdf");
+  if (write_states) plan.output(scenario.state_csv, "[output] state_csv");
+  if (write_events) plan.output(scenario.events_csv, "[output] events_csv");
+  plan.check();
+  WalkOutputs out;
+  if (write_states) out.states = std::make_unique<CsvWriter>(scenario.state_csv, state_columns(walker));
+  if (write_events)
+    out.events = std::make_unique<CsvWriter>(scenario.events_csv,
+                                             std::vector<std::string>{"t", "from", "to", "condition", "heel_x"});
+  return out;
+}
+
+// One row of the state CSV (columns of state_columns).
+void write_state_row(CsvWriter& states, const Walker& walker, const WalkSample& s) {
+  states.number(s.time).text(s.phase).text(s.stance);
+  for (int i = 0; i < s.q.size(); ++i) states.number(s.q[i]);
+  for (int i = 0; i < s.v.size(); ++i) states.number(s.v[i]);
+  for (std::size_t c = 0; c < s.forces.size(); ++c) {
+    states.number(s.forces[c].normal).number(s.forces[c].tangential);
+    if (walker.contacts()[static_cast<int>(c)].kind == ContactKind::Sole)
+      states.number(s.forces[c].heel).number(s.forces[c].toe);
+  }
+  states.number(s.com.x()).number(s.com.z()).number(s.com_velocity.x()).number(s.com_velocity.z());
+  states.number(s.kinetic).number(s.potential).number(s.residual.position).number(s.residual.velocity);
+  states.end_row();
+}
+
+// The event CSV: a start row, every event, an end row when the run reached its end time.
+void write_event_rows(CsvWriter& events, const WalkScenario& scenario, const Walker& walker, const WalkRunResult& run,
+                      double initial_front_heel_x) {
+  events.number(scenario.start_time).text("start").text(run.phases.front()).text("initial state");
+  events.number(initial_front_heel_x);
+  events.end_row();
+  for (const WalkEvent& e : run.events) {
+    events.number(e.time).text(e.from).text(e.to).text(e.condition).number(e.heel_x);
+    events.end_row();
+  }
+  if (run.simulation.reason == StopReason::EndTime) {
+    events.number(run.simulation.time).text(walker.phase()).text("end").text("end time");
+    events.number(walker.heel_x(1 - walker.rear_leg()));
+    events.end_row();
+  }
+}
+
+}  // namespace
+
 WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
@@ -35,44 +94,38 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   run.phases.push_back(walker.phase());
   const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg());
 
-  // Outputs (temporary files until the run succeeds).
-  std::unique_ptr<CsvWriter> states, events;
-  if (options.write_files && !scenario.state_csv.empty())
-    states = std::make_unique<CsvWriter>(scenario.state_csv, state_columns(walker));
+  // Outputs (temporary files until the run succeeds: then both appear together, else neither).
+  const WalkOutputs outputs = open_outputs(scenario, walker, options.write_files);
+  CsvWriter* const states = outputs.states.get();
+  CsvWriter* const events = outputs.events.get();
 
-  // Samples: one CSV row each, residual maxima, progress about once per wall second.
+  // Progress about once per wall second, at samples and events.
   auto last_progress = wall_start;
+  const auto report_progress = [&](double t) {
+    if (!options.progress) return;
+    const auto now = Clock::now();
+    if (now - last_progress < std::chrono::seconds(1)) return;
+    last_progress = now;
+    std::ostringstream line;
+    line << "t = " << t << " s of " << scenario.end_time << " s, phase " << walker.phase() << ", "
+         << walker.events().size() << " events";
+    options.progress(line.str());
+  };
+
+  // Samples: one CSV row each, residual maxima.
   IntegratorOptions integrator = scenario.integrator;
   integrator.on_sample = [&](double t, const double* x, SampleKind) {
     const WalkSample s = walker.sample(t, x);
     run.max_position_residual = std::max(run.max_position_residual, s.residual.position);
     run.max_velocity_residual = std::max(run.max_velocity_residual, s.residual.velocity);
     if (options.on_sample) options.on_sample(s);
-    if (states) {
-      states->number(s.time).text(s.phase).text(s.stance);
-      for (int i = 0; i < s.q.size(); ++i) states->number(s.q[i]);
-      for (int i = 0; i < s.v.size(); ++i) states->number(s.v[i]);
-      for (std::size_t c = 0; c < s.forces.size(); ++c) {
-        states->number(s.forces[c].normal).number(s.forces[c].tangential);
-        if (walker.contacts()[static_cast<int>(c)].kind == ContactKind::Sole)
-          states->number(s.forces[c].heel).number(s.forces[c].toe);
-      }
-      states->number(s.com.x()).number(s.com.z()).number(s.com_velocity.x()).number(s.com_velocity.z());
-      states->number(s.kinetic).number(s.potential).number(s.residual.position).number(s.residual.velocity);
-      states->end_row();
-    }
-    if (options.progress) {
-      const auto now = Clock::now();
-      if (now - last_progress > std::chrono::seconds(1)) {
-        last_progress = now;
-        std::ostringstream line;
-        line << "t = " << t << " s of " << scenario.end_time << " s, phase " << s.phase << ", "
-             << walker.events().size() << " events";
-        options.progress(line.str());
-      }
-    }
+    if (states) write_state_row(*states, walker, s);
+    report_progress(t);
   };
-  integrator.on_event = [&](const Event&) { run.phases.push_back(walker.phase()); };
+  integrator.on_event = [&](const Event& e) {
+    run.phases.push_back(walker.phase());
+    report_progress(e.time);
+  };
 
   run.simulation = simulate(walker, scenario.start_time, x0, scenario.end_time, integrator);
   run.events = walker.events();
@@ -92,27 +145,14 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     if (!rear.empty() && e.rear_leg != rear && e.to != "turnover") ++run.steps;
     rear = e.rear_leg;
   }
-  if (run.succeeded && states) {
-    run.state_rows = states->rows();
-    states->commit();
-  }
-  // The event CSV: a start row, every event, an end row when the run reached its end time.
-  if (run.succeeded && options.write_files && !scenario.events_csv.empty()) {
-    events = std::make_unique<CsvWriter>(scenario.events_csv,
-                                         std::vector<std::string>{"t", "from", "to", "condition", "heel_x"});
-    events->number(scenario.start_time).text("start").text(run.phases.front()).text("initial state");
-    events->number(initial_front_heel_x);
-    events->end_row();
-    for (const WalkEvent& e : run.events) {
-      events->number(e.time).text(e.from).text(e.to).text(e.condition).number(e.heel_x);
-      events->end_row();
-    }
-    if (reason == StopReason::EndTime) {
-      events->number(run.simulation.time).text(walker.phase()).text("end").text("end time");
-      events->number(walker.heel_x(1 - walker.rear_leg()));
-      events->end_row();
-    }
-    events->commit();
+  if (run.succeeded && states) run.state_rows = states->rows();
+  if (run.succeeded && events) write_event_rows(*events, scenario, walker, run, initial_front_heel_x);
+  // Both files appear together, only when the run succeeded (else the writers remove their temporaries).
+  if (run.succeeded) {
+    std::vector<CsvWriter*> written;
+    for (CsvWriter* w : {states, events})
+      if (w) written.push_back(w);
+    commit_together(written);
   }
   run.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return run;
