@@ -11,9 +11,11 @@ int pd(int argc, char** argv);
 int walk(int argc, char** argv);
 
 // Only the reading and checking of a subcommand's options, as the subcommand does before it runs anything (throws
-// UsageError, or Error for a bad combination); for the command-line fuzzer.
+// UsageError, or Error for a bad combination); for the command-line fuzzer. check_walk_options also reads the
+// scenario file and checks the run's files, as walk does before it runs.
 void check_demo_options(int argc, char** argv);
 void check_gait_options(int argc, char** argv);
 void check_pd_options(int argc, char** argv);
+void check_walk_options(int argc, char** argv);
 
 }  // namespace heeltoe::cli

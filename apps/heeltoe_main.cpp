@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "heeltoe/core/error.hpp"
 #include "heeltoe/io/temporary_files.hpp"
+#include "user_message.hpp"
 
 namespace {
 
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     try {
       return c.run(argc - 2, argv + 2);
     } catch (const heeltoe::Error& e) {
-      std::cerr << "heeltoe " << name << ": " << e.what() << "\n";
+      std::cerr << "heeltoe " << name << ": " << heeltoe::cli::without_function_names(e.what()) << "\n";
     } catch (const std::bad_alloc&) {
       std::cerr << "heeltoe " << name << ": out of memory: the run is too large for this machine (a smaller "
                 << "duration, a longer step or fewer rows)\n";

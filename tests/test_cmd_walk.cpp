@@ -156,7 +156,7 @@ TEST_CASE("heeltoe walk: a failed run says why, exits non-zero and writes nothin
     CHECK(entry.path().string().find(".csv.tmp") == std::string::npos);
   // Bad options and bad scenario files are errors too.
   CHECK(run(kOut, "walk --integrator rk4") != 0);
-  CHECK(slurp(kOut + "/cmd_walk.log").find("integrator must be 'cvode' or 'fixed'") != std::string::npos);
+  CHECK(slurp(kOut + "/cmd_walk.log").find("--integrator must be one of cvode, fixed, not 'rk4'") != std::string::npos);
   CHECK(run(kOut, "walk --scenario /nonexistent.scn") != 0);
   CHECK(slurp(kOut + "/cmd_walk.log").find("/nonexistent.scn: cannot open the file") != std::string::npos);
   CHECK(run(kOut, "walk --help") == 0);
