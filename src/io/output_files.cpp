@@ -2,6 +2,7 @@
 #include "heeltoe/io/output_files.hpp"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -27,14 +28,20 @@ std::string output_problem(const std::string& path) {
   if (path.empty()) return "is empty";
   struct stat info {};
   if (::stat(path.c_str(), &info) == 0) {
-    if (S_ISDIR(info.st_mode)) return "is a folder, not a file";
-    if (!S_ISREG(info.st_mode)) return "exists and is not a regular file (a device, pipe or socket)";
-    return "";
+    if (S_ISDIR(info.st_mode)) return "is a folder, not a file; heeltoe writes only regular files";
+    if (!S_ISREG(info.st_mode))
+      return "exists and is not a regular file (a device, pipe or socket); heeltoe writes only regular files";
+    // A file made read-only is kept so, also from a user (root) whom the system would let replace it.
+    if ((info.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0) return "is read-only; heeltoe does not replace it";
+    if (::access(path.c_str(), W_OK) != 0) return "cannot be written by this user";
   }
   const fs::path folder = fs::path(path).parent_path();
-  if (folder.empty()) return "";
   std::error_code error;
-  if (!fs::is_directory(folder, error)) return "is in '" + folder.string() + "', which is not an existing folder";
+  if (!folder.empty() && !fs::is_directory(folder, error))
+    return "is in '" + folder.string() + "', which is not an existing folder";
+  // The temporary file is made beside the target, and renamed onto it.
+  const std::string where = folder.empty() ? "." : folder.string();
+  if (::access(where.c_str(), W_OK | X_OK) != 0) return "is in '" + where + "', where this user cannot create files";
   return "";
 }
 
@@ -48,7 +55,7 @@ void OutputPlan::check() const {
     const Entry& out = outputs_[i];
     const std::string where = out.option + " '" + out.path + "'";
     const std::string problem = output_problem(out.path);
-    if (!problem.empty()) throw ArgumentError(where + " " + problem + "; heeltoe writes only regular files");
+    if (!problem.empty()) throw ArgumentError(where + " " + problem);
     for (const Entry& in : inputs_)
       if (same_file(out.path, in.path))
         throw ArgumentError(where + " is the input " + in.option + " '" + in.path + "' of the same run");

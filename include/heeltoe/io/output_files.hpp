@@ -1,5 +1,6 @@
-// The files one run reads and writes, checked before it starts: every output is a regular file or absent, in a
-// folder that exists, names no input of the run, and is not shared by two outputs. The commands check their plan
+// The files one run reads and writes, checked before it starts: every output is a regular file or absent, writable
+// (a read-only file is refused even where the user could replace it), in a folder that exists and where the user
+// can create files, names no input of the run, and is not shared by two outputs. The commands check their plan
 // first, so that a run that could not write its results is refused before it computes them.
 //
 //   OutputPlan plan;
