@@ -14,6 +14,7 @@
 #include "csv_output.hpp"
 #include "heeltoe/io/output_files.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 #include "run_size.hpp"
 #include "heeltoe/heeltoe.hpp"
 #include "heeltoe/control/pd_gravity.hpp"
@@ -52,7 +53,8 @@ void help(std::ostream& out) {
          "  --omega W            gains Kp = M_ii(q_d(0)) W^2, Kv = 2 zeta M_ii W (default 100 rad/s)\n"
          "  --zeta Z             damping ratio of the gains (default 1)\n"
          "  --model FILE         DH description of the robot (default: models/hernandez_biped/hernandez_biped.dh)\n"
-         "  --allow-large        run even above 1e6 rows of gait_ik.csv or 1e6 tracking steps\n\n"
+         "  --allow-large        run even above 1e6 rows of gait_ik.csv or 1e6 tracking steps\n"
+         "  --quiet              no progress on stderr (about once a second in a long run) and no summary\n\n"
          "limits: lengths within 10 m, --step-period in [0.01, 100] s, --sample-dt in [1e-6, 100] s, --dt in\n"
          "[1e-12, 1] s and at most 1/rate of the fastest joint's closed loop, --omega in [1e-3, 1e4] rad/s.\n";
 }
@@ -63,7 +65,7 @@ std::string join(const std::string& dir, const std::string& file) {
 
 // Every option of one run, checked.
 struct GaitOptions {
-  bool help = false, tracking = true, allow_large = false;
+  bool help = false, tracking = true, allow_large = false, quiet = false;
   GaitParameters p;
   std::string output_dir = ".", model_file;
   double sample_dt = 0.005, dt = 1e-4, omega = 100.0, zeta = 1.0;
@@ -101,6 +103,7 @@ GaitOptions parse_gait(int argc, char** argv) {
     else if (in.is("--omega")) o.omega = in.number(1e-3, 1e4, "natural frequency of the gains in rad/s");
     else if (in.is("--zeta")) o.zeta = in.number(0.0, 100.0, "damping ratio of the gains");
     else if (in.is("--allow-large")) o.allow_large = true;
+    else if (in.is("--quiet")) o.quiet = true;
     else in.unknown();
   }
   // The sizes of both parts of the run (gait.duration() is steps × step period).
@@ -123,7 +126,7 @@ struct IkSummary {
 
 // One row of gait_ik.csv every sample_dt (their number is bounded by parse_gait: at most kMaxRows).
 IkSummary write_ik_rows(CsvWriter& ik_file, GaitIk& ik, const PeriodicGait& gait, const Model& model,
-                        double sample_dt) {
+                        double sample_dt, Progress& progress) {
   const std::vector<std::string> joints = model.joint_names();
   const int nq = model.nq();
   IkSummary out;
@@ -131,6 +134,7 @@ IkSummary write_ik_rows(CsvWriter& ik_file, GaitIk& ik, const PeriodicGait& gait
   out.samples = samples + 1;
   for (long k = 0; k <= samples; ++k) {
     const GaitJointSample& s = ik.solve(std::min(k * sample_dt, gait.duration()));
+    progress.at("IK", s.t, gait.duration());
     out.worst_error = std::max(out.worst_error, s.error);
     if (!s.converged) ++out.not_reached;
     if (!s.closed_form_flags.within_limits) ++out.outside;
@@ -153,7 +157,8 @@ IkSummary write_ik_rows(CsvWriter& ik_file, GaitIk& ik, const PeriodicGait& gait
 
 // The robot tracking q_d: the reference on the grid of the integrator's stages (spacing dt/2, bounded by
 // parse_gait), then the closed loop from q_d(0).
-std::vector<ControlSample> track(const Model& model, GaitIk& ik, const PeriodicGait& gait, const GaitOptions& o) {
+std::vector<ControlSample> track(const Model& model, GaitIk& ik, const PeriodicGait& gait, const GaitOptions& o,
+                                 Progress& progress) {
   const int nq = model.nq();
   const double h = 0.5 * o.dt;
   const long n = static_cast<long>(std::ceil(gait.duration() / h - 1e-9));
@@ -162,6 +167,7 @@ std::vector<ControlSample> track(const Model& model, GaitIk& ik, const PeriodicG
   ik.reset();
   for (long k = 0; k <= n; ++k) {
     const GaitJointSample& s = ik.solve(std::min(k * h, gait.duration()));
+    progress.at("IK of the tracking reference", s.t, gait.duration());
     if (!s.converged) throw SolverError("IK not reached at t = " + std::to_string(s.t) + ": " + s.message);
     reference_samples.push_back(s.q);
   }
@@ -171,7 +177,12 @@ std::vector<ControlSample> track(const Model& model, GaitIk& ik, const PeriodicG
   const PdGains gains = critically_damped_gains(model, q0, o.omega, o.zeta);
   check_step_for_gains(model, q0, gains, o.dt);
   FixedBaseSimulator sim(model, gains);
-  return checked_run(sim, std::cref(reference), q0, v0, gait.duration(), o.dt, o.record_every);
+  // The reference is read at every stage of the integrator: the progress display's clock.
+  const auto watched = [&](double t, Eigen::Ref<VectorX> q, Eigen::Ref<VectorX> v) {
+    progress.at("tracking", t, gait.duration());
+    reference(t, q, v);
+  };
+  return checked_run(sim, watched, q0, v0, gait.duration(), o.dt, o.record_every);
 }
 
 // Tracking errors and peak torques per joint.
@@ -232,12 +243,14 @@ int gait(int argc, char** argv) {
   columns.push_back("closed_form_within_limits");
   columns.push_back("ik_error");
   CsvWriter ik_file(join(output_dir, "gait_ik.csv"), columns);
-  const IkSummary summary = write_ik_rows(ik_file, ik, gait, model, sample_dt);
+  Progress progress("gait", o.quiet);
+  const IkSummary summary = write_ik_rows(ik_file, ik, gait, model, sample_dt, progress);
   if (summary.not_reached > 0)
     throw SolverError("the numerical IK did not reach the targets at " + std::to_string(summary.not_reached) +
                       " samples (gait parameters beyond the robot's reach or limits?)");
 
-  const std::vector<ControlSample> run = tracking ? track(model, ik, gait, o) : std::vector<ControlSample>();
+  const std::vector<ControlSample> run =
+      tracking ? track(model, ik, gait, o, progress) : std::vector<ControlSample>();
 
   // Both files appear together, only once everything has worked.
   std::unique_ptr<CsvWriter> track_file;
@@ -248,6 +261,7 @@ int gait(int argc, char** argv) {
   std::vector<CsvWriter*> files = {&ik_file};
   if (track_file) files.push_back(track_file.get());
   commit_together(files);
+  if (o.quiet) return 0;
 
   std::cout << "gait: " << p.steps << " steps of " << p.step_period << " s, s = " << p.step_length
             << " m, d = " << p.hip_advance << " m, s_h = " << p.step_height << " m, h = " << p.hip_height

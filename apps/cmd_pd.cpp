@@ -13,6 +13,7 @@
 #include "csv_output.hpp"
 #include "heeltoe/io/output_files.hpp"
 #include "options.hpp"
+#include "progress.hpp"
 #include "run_size.hpp"
 #include "heeltoe/heeltoe.hpp"
 #include "heeltoe/control/pd_gravity.hpp"
@@ -70,14 +71,15 @@ void help(std::ostream& out) {
          "  --kp A,B,...      explicit Kp per joint (N m/rad), instead of --omega\n"
          "  --kv A,B,...      explicit Kv per joint (N m s/rad), with --kp\n"
          "  --model FILE      another DH description of the chain (default: models/hernandez_biped/<chain>.dh)\n"
-         "  --allow-large     run even above 1e7 steps or 1e6 rows (refused without it: a mistyped option)\n\n"
+         "  --allow-large     run even above 1e7 steps or 1e6 rows (refused without it: a mistyped option)\n"
+         "  --quiet           no progress on stderr (about once a second in a long run) and no summary\n\n"
          "limits: --dt in [1e-12, 1] s and at most 1/rate of the fastest joint's closed loop, --duration in\n"
          "[1e-6, 1e6] s, --omega in [1e-3, 1e4] rad/s, --zeta in [0, 100], gains in [0, 1e9].\n";
 }
 
 // Every option of one run, checked.
 struct PdOptions {
-  bool help = false, allow_large = false;
+  bool help = false, allow_large = false, quiet = false;
   std::string case_name, output, model_file;
   const PdCase* chosen = nullptr;
   double duration = -1.0, dt = 1e-3, omega = -1.0, zeta = 1.0;   // −1: the case's default
@@ -101,6 +103,7 @@ PdOptions parse_pd(int argc, char** argv) {
     else if (in.is("--kp")) o.kp = in.numbers(0.0, 1e9, "stiffness gains in N m/rad");
     else if (in.is("--kv")) o.kv = in.numbers(0.0, 1e9, "damping gains in N m s/rad");
     else if (in.is("--allow-large")) o.allow_large = true;
+    else if (in.is("--quiet")) o.quiet = true;
     else in.unknown();
   }
   if (o.help) return o;
@@ -158,13 +161,20 @@ int pd(int argc, char** argv) {
   }
   check_step_for_gains(model, q_end, gains, dt);
   FixedBaseSimulator sim(model, gains);
-  const auto samples = checked_run(sim, reference, VectorX::Zero(n), VectorX::Zero(n), duration, dt, o.record_every);
+  // The reference is read at every stage of the integrator: the progress display's clock.
+  Progress progress("pd", o.quiet);
+  const auto watched = [&](double t, Eigen::Ref<VectorX> q, Eigen::Ref<VectorX> v) {
+    progress.at("simulating", t, duration);
+    reference(t, q, v);
+  };
+  const auto samples = checked_run(sim, watched, VectorX::Zero(n), VectorX::Zero(n), duration, dt, o.record_every);
 
   CsvWriter file(output, control_columns(model.joint_names()));
   write_control_rows(file, samples);
   file.commit();
 
   // Summary: gains, final state and torque against g(q_d), and when q1 settled within 2 %.
+  if (o.quiet) return 0;
   Data data(model);
   const ControlSample& last = samples.back();
   const VectorX g = gravity(model, data, last.q_desired);
