@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "cli_run.hpp"
 #include "test_folders.hpp"
 
 #ifdef HEELTOE_CLI
@@ -26,36 +27,12 @@ using Catch::Contains;
 
 using test::fresh_folder;
 
-struct Result {
-  int code;
-  std::string output;   // stdout and stderr
-};
+using test::outputs;
+using test::shows_internals;
+using Result = test::CliResult;
 
-// Runs `heeltoe <arguments>` in `folder` (its working folder), with a time limit of `seconds`.
 Result run(const std::string& folder, const std::string& arguments, int seconds = 60) {
-  const std::string log = folder + "/cli.log";
-  const std::string command = "cd '" + folder + "' && timeout " + std::to_string(seconds) + " " +
-                              std::string(HEELTOE_CLI) + " " + arguments + " > cli.log 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
-
-// Files in the folder other than the log.
-std::vector<std::string> outputs(const std::string& folder) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.path().filename() != "cli.log") names.push_back(e.path().filename().string());
-  return names;
-}
-
-// What a user must never read.
-bool shows_internals(const std::string& text) {
-  for (const char* word : {"std::", "bad_alloc", "vector::", "::run", "terminate", "what()"})
-    if (text.find(word) != std::string::npos) return true;
-  return false;
+  return test::run_cli(folder, arguments, seconds);
 }
 
 }  // namespace
@@ -112,6 +89,10 @@ TEST_CASE("cli: a run too large for memory says so in words", "[cli]") {
 TEST_CASE("cli: outputs that are not regular files, or that name an input, are refused before the run", "[cli]") {
   const std::string folder = fresh_folder("cli_outputs");
   const std::string model = std::string(HEELTOE_MODELS_DIR) + "/hernandez_biped/sagittal_4link.dh";
+  // A file made read-only stays so, also for root (whom the rename would let replace it).
+  const std::string kept = fresh_folder("cli_outputs_kept") + "/read_only.csv";
+  std::ofstream(kept) << "kept\n";
+  fs::permissions(kept, fs::perms::owner_read);
   struct Case {
     std::string arguments, message;
   };
@@ -121,6 +102,7 @@ TEST_CASE("cli: outputs that are not regular files, or that name an input, are r
       {"pd --case i --output " + model, "is the input --model"},
       {"pd --case i --output no/such/folder/x.csv", "not an existing folder"},
       {"gait --output /dev/null", "not an existing folder"},
+      {"pd --case i --output " + kept, "is read-only"},
   };
   for (const Case& c : cases) {
     INFO(c.arguments);
@@ -130,6 +112,33 @@ TEST_CASE("cli: outputs that are not regular files, or that name an input, are r
     CHECK_THAT(r.output, Contains(c.message));
   }
   CHECK(outputs(folder).empty());
+  std::ifstream in(kept);
+  std::string line;
+  CHECK((std::getline(in, line) && line == "kept"));
+}
+
+TEST_CASE("cli: long pd and gait runs show their progress on stderr, none with --quiet", "[cli]") {
+  const std::string folder = fresh_folder("cli_progress");
+  // Runs of a few seconds (2e5 steps); before, a run of 17 minutes showed nothing until its summary.
+  struct Case {
+    std::string arguments, progress, file;
+  };
+  const Case cases[] = {
+      {"pd --case i --duration 6 --dt 3e-5", "heeltoe pd: simulating t = ", "pd_case_i.csv"},
+      {"gait --steps 2 --dt 2e-5", "heeltoe gait: tracking t = ", "gait_tracking.csv"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.arguments);
+    const Result shown = run(folder, c.arguments, 120);
+    INFO(shown.output);
+    CHECK(shown.code == 0);
+    CHECK_THAT(shown.output, Contains(c.progress) && Contains(" s of ") && Contains(" %)"));
+    fs::remove(folder + "/" + c.file);
+    const Result quiet = run(folder, c.arguments + " --quiet", 120);
+    CHECK(quiet.code == 0);
+    CHECK(quiet.output.empty());
+    CHECK(fs::exists(folder + "/" + c.file));
+  }
 }
 
 TEST_CASE("cli: gait writes both files or neither", "[cli]") {

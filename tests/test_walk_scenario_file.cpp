@@ -92,3 +92,70 @@ TEST_CASE("walking scenario files: feedback parameters by name, ground regions, 
   CHECK(error_of(std::string(kMinimal) + "[initial]\nq.left_knee = bent\n") ==
         "bad.scn:4: [initial] q.left_knee: expected a number, got 'bent'");
 }
+
+TEST_CASE("walking scenario files: numbers that would hang, overflow or write without bound are refused", "[io][scenarios]") {
+  struct Case {
+    std::string text, error;   // after kMinimal; the error's start (file, line, section, key, what)
+  };
+  // Each was accepted before, and hung (fixed_step, sample_interval, period), failed later naming a library function
+  // (gravity, joints), or ran on nonsense (negative counts).
+  const Case cases[] = {
+      {"[run]\nfixed_step = 1e-300\n", "bad.scn:4: [run] fixed_step: must be in [1e-09, 0.1]"},
+      {"[run]\nfixed_step = 1e300\n", "bad.scn:4: [run] fixed_step: must be in [1e-09, 0.1]"},
+      {"[run]\nsample_interval = 1e-300\n", "bad.scn:4: [run] sample_interval: must be in [1e-09, 1e+06]"},
+      {"[run]\nsample_interval = -0.01\n", "bad.scn:4: [run] sample_interval: must be in"},
+      {"[run]\nmax_step = 1e-300\n", "bad.scn:4: [run] max_step: must be in [1e-09, 1e+06]"},
+      {"[run]\nmax_events = -1\n", "bad.scn:4: [run] max_events: must be in [1, 1e+07]"},
+      {"[run]\nmax_events = 0\n", "bad.scn:4: [run] max_events: must be in"},
+      {"[run]\nmax_events = 2.5\n", "bad.scn:4: [run] max_events: expected an integer"},
+      {"[run]\nzeno_events = 1\n", "bad.scn:4: [run] zeno_events: must be in [2, 1e+06]"},
+      {"[run]\njacobian_refresh = 0\n", "bad.scn:4: [run] jacobian_refresh: must be in [1, 1e+06]"},
+      {"[run]\nevent_time_tolerance = 1e-300\n", "bad.scn:4: [run] event_time_tolerance: must be in [1e-12, 0.001]"},
+      {"[run]\nzeno_window = 0\n", "bad.scn:4: [run] zeno_window: must be in"},
+      {"[run]\nrtol = 1e300\n", "bad.scn:4: [run] rtol: must be in [1e-14, 0.01]"},
+      {"[run]\natol = 0\n", "bad.scn:4: [run] atol: must be in [1e-16, 0.01]"},
+      {"[run]\nstart = 1e300\nend = 1e300\n", "bad.scn:4: [run] start: must be in [-1e+06, 1e+06]"},
+      {"[run]\nend = 1e300\n", "bad.scn:4: [run] end: must be in [-1e+06, 1e+06]"},
+      {"[run]\nstart = 5\nend = 1\n", "bad.scn:5: [run] end: must not be before start"},
+      {"[run]\nend = nan\n", "bad.scn:4: [run] end: expected a number, got 'nan'"},
+      {"[run]\nend = inf\n", "bad.scn:4: [run] end: expected a number, got 'inf'"},
+      {"[physics]\ngravity = 1e300\n", "bad.scn:4: [physics] gravity: must be in [0.001, 1000]"},
+      {"[physics]\ndamping = 1e300\n", "bad.scn:4: [physics] damping: must be in [0, 1e+12]"},
+      {"[physics]\ndrift_rate = 1e300\n", "bad.scn:4: [physics] drift_rate: must be in [0, 10000]"},
+      {"[ground]\nfriction = 1e300\n", "bad.scn:4: [ground] friction: must be in [0, 1000]"},
+      {"[ground]\nheight = 1e300\n", "bad.scn:4: [ground] height: must be in [-1e+06, 1e+06]"},
+      {"[ground]\nregion = 1e300 0 0.5\n", "bad.scn:4: [ground] region: must be in [-1e+06, 1e+06]"},
+      {"[ground]\nregion = 1 1e300 0.5\n", "bad.scn:4: [ground] region: must be in [-1e+06, 1e+06]"},
+      {"[ground]\nregion = 1 0 -0.5\n", "bad.scn:4: [ground] region: must be in [0, 1000]"},
+      {"[robot]\nsole_heel = -1e300\n", "bad.scn:4: [robot] sole_heel: must be in [-1e+06, 1e+06]"},
+      {"[initial]\nx = 1e300\n", "bad.scn:4: [initial] x: must be in [-1e+06, 1e+06]"},
+      {"[initial]\nq.left_knee = 1e300\n", "bad.scn:4: [initial] q.left_knee: must be in [-1000, 1000] (rad"},
+      {"[initial]\nv.left_knee = 1e300\n", "bad.scn:4: [initial] v.left_knee: must be in [-10000, 10000]"},
+      {"[initial]\nq.left_knee = 10\nq.left_knee = 20\n", "bad.scn:5: [initial] q.left_knee: given twice"},
+      {"[initial]\nbase = 1e300 0 0\n", "bad.scn:4: [initial] base: must be in [-1e+06, 1e+06]"},
+      {"[initial]\nbase = 0 0 0\nbase_rate = 0 1e300 0\n", "bad.scn:5: [initial] base_rate: must be in"},
+      {"[controller]\nknee_force_joints = 0 1 2 99\n",
+       "bad.scn:4: [controller] knee_force_joints: joint number 99 is not one of the paper's 0 ... 8"},
+      {"[controller]\nhead_force_joints = -1\n", "bad.scn:4: [controller] head_force_joints: joint number -1"},
+      {"[controller]\nperiod = 1e-300\n", "bad.scn:4: [controller] period: must be in [0.01, 1e+06]"},
+      {"[controller]\nknee_force = 1e300 0 0\n", "bad.scn:4: [controller] knee_force: must be in [-1e+06, 1e+06]"},
+      {"[controller]\ntype = feedback\n[feedback]\nhip_height = 1e300\n",
+       "bad.scn:6: [feedback] hip_height: must be in [-1e+09, 1e+09]"},
+      {"[robot]\nbiped = no\n[contacts]\nsole = foot foot_frame -1e300 1\n[initial]\nbase = 0 1 0\n"
+       "[controller]\ntype = zero\n",
+       "bad.scn:6: [contacts] sole: must be in [-1e+06, 1e+06]"},
+      {"[run]\nendd = 3\n", "bad.scn:4: [run] endd: unknown key"},
+      {"[run]\nend = 3\nend = 4\n", "bad.scn:5: [run] end: given twice (first on line 4)"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.text);
+    CHECK_THAT(error_of(std::string(kMinimal) + c.text), Catch::StartsWith(c.error));
+  }
+  // At the limits, and 0 for "none", still read.
+  const heeltoe::WalkScenario s = heeltoe::read_walk_scenario(heeltoe::KeyValueFile::parse(
+      std::string(kMinimal) + "[run]\nsample_interval = 0\nmax_step = 0\nfixed_step = 1e-9\nend = 1e6\n", "ok.scn"));
+  CHECK(s.integrator.sample_interval == 0.0);
+  CHECK(s.integrator.max_step == 0.0);
+  CHECK(s.integrator.fixed_step == 1e-9);
+  CHECK(s.end_time == 1e6);
+}
