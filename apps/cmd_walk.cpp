@@ -8,9 +8,11 @@
 
 #include "commands.hpp"
 #include "heeltoe/io/output_files.hpp"
+#include "heeltoe/io/urdf.hpp"
 #include "heeltoe/scenarios/walk_run.hpp"
 #include "heeltoe/scenarios/walk_scenario_file.hpp"
 #include "heeltoe/scenarios/walk_scenario_limits.hpp"
+#include "moving_mass.hpp"
 #include "options.hpp"
 #include "run_size.hpp"
 #include "user_message.hpp"
@@ -138,6 +140,7 @@ WalkScenario prepare_walk(const WalkOptions& o) {
     plan.output(scenario.events_csv, o.events_csv.empty() ? "[output] events_csv" : "--events-csv");
   plan.check();
   check_walk_size(scenario, o);
+  check_every_joint_moves_mass(load_urdf(scenario.urdf, Base::Planar), "URDF '" + scenario.urdf + "'");
   return scenario;
 }
 

@@ -296,6 +296,25 @@ TEST_CASE("heeltoe walk: outputs that are not regular files, inputs, shared or u
                                          "shared.scn"});
 }
 
+TEST_CASE("heeltoe walk: a joint that moves no mass is named before the run", "[cli][walker]") {
+  const std::string folder = test::fresh_folder("cli_walk_massless");
+  // The head without mass or inertia: before, the run stopped with "project_to_constraints: the mass matrix is not
+  // positive definite", no joint named.
+  std::string urdf = slurp(HEELTOE_MODELS_DIR "/maeba_biped/maeba_biped.urdf");
+  const std::size_t head = urdf.find("<link name=\"head\">");
+  const std::size_t mass = urdf.find("<mass value=", head), inertia = urdf.find("<inertia ", head);
+  urdf.replace(inertia, urdf.find("/>", inertia) - inertia, "<inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"");
+  urdf.replace(mass, urdf.find("/>", mass) - mass, "<mass value=\"0\"");
+  std::ofstream(folder + "/massless_head.urdf") << urdf;
+  const std::string scenario = scenario_copy(folder, "massless.scn", "", "", folder + "/massless_head.urdf");
+  const test::CliResult r = test::run_cli(folder, "walk --end 1 --scenario " + scenario, 30);
+  INFO(r.output);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.output, Contains("massless_head.urdf': joint 'neck' moves no mass: link 'head'"));
+  CHECK_FALSE(test::shows_internals(r.output));
+  CHECK_FALSE(std::filesystem::exists(folder + "/maeba_walk_state.csv"));
+}
+
 TEST_CASE("heeltoe walk: progress about once a second, none with --quiet, and no file left by SIGINT", "[cli][walker]") {
   const std::string folder = test::fresh_folder("cli_walk_progress");
   // A fixed-step run of minutes (4e5 steps to the turnover), stopped by SIGINT while both temporaries exist.
