@@ -10,7 +10,7 @@ build="$here/build-fuzz"
 seconds="${1:-50}"
 shift || true
 targets=("$@")
-[ "${#targets[@]}" -eq 0 ] && targets=(urdf key_value dh csv_columns cli)
+[ "${#targets[@]}" -eq 0 ] && targets=(urdf key_value scenario dh csv_columns cli)
 
 HEELTOE_WITH_FUZZ=1 bash "$here/tools/setup.sh" "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DHEELTOE_FUZZ=ON \
   -DHEELTOE_BUILD_TESTS=OFF -DHEELTOE_BUILD_APPS=OFF

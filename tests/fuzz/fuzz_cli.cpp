@@ -1,6 +1,8 @@
-// libFuzzer target: the option reading of `heeltoe demo`, `gait` and `pd` (what each does before it runs). The
-// input's first byte chooses the command, the rest split at zero bytes is argv. Only heeltoe::Error may come out,
-// and its message must not show a C++ name.
+// libFuzzer target: the option reading of `heeltoe demo`, `gait`, `pd` and `walk` (what each does before it runs:
+// walk also reads its scenario file and checks its outputs, without writing any). The input's first byte chooses the
+// command, the rest split at zero bytes is argv. Only heeltoe::Error may come out, and its message must not show a
+// C++ name. Arguments that name a device or /proc are skipped: reading /dev/stdin as a scenario would wait for
+// the fuzzer's own input.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -22,11 +24,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::string& w : words) argv.push_back(&w[0]);
   argv.push_back(nullptr);
   const int argc = static_cast<int>(words.size());
+  for (const std::string& w : words)
+    if (w.find("/dev") != std::string::npos || w.find("/proc") != std::string::npos) return 0;
   try {
-    switch (data[0] % 3) {
+    switch (data[0] % 4) {
       case 0: heeltoe::cli::check_demo_options(argc, argv.data()); break;
       case 1: heeltoe::cli::check_gait_options(argc, argv.data()); break;
-      default: heeltoe::cli::check_pd_options(argc, argv.data()); break;
+      case 2: heeltoe::cli::check_pd_options(argc, argv.data()); break;
+      default: heeltoe::cli::check_walk_options(argc, argv.data()); break;
     }
   } catch (const heeltoe::Error& e) {
     // A C++ name in the message that the user did not type ("unknown option '--std::x'" quotes the user).
