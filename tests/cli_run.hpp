@@ -4,6 +4,8 @@
 
 #include <sys/wait.h>
 
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +49,23 @@ inline bool shows_internals(const std::string& text) {
                            "what()", "simulate_"})
     if (text.find(word) != std::string::npos) return true;
   return false;
+}
+
+// A command line the command must refuse: exit 1, a message that contains `message`, no internals shown.
+struct Refused {
+  std::string arguments, message;
+};
+
+// Runs `heeltoe <prefix><arguments>` for each case in `folder`.
+inline void check_refused(const std::string& folder, const std::string& prefix, const std::vector<Refused>& cases) {
+  for (const Refused& c : cases) {
+    INFO(prefix + c.arguments);
+    const CliResult r = run_cli(folder, prefix + c.arguments, 30);
+    INFO(r.output);
+    CHECK(r.code == 1);
+    CHECK_THAT(r.output, Catch::Contains(c.message));
+    CHECK_FALSE(shows_internals(r.output));
+  }
 }
 
 }  // namespace test

@@ -93,24 +93,14 @@ TEST_CASE("cli: outputs that are not regular files, or that name an input, are r
   const std::string kept = fresh_folder("cli_outputs_kept") + "/read_only.csv";
   std::ofstream(kept) << "kept\n";
   fs::permissions(kept, fs::perms::owner_read);
-  struct Case {
-    std::string arguments, message;
-  };
-  const Case cases[] = {
+  test::check_refused(folder, "", {
       {"pd --case i --output /dev/null", "'/dev/null' exists and is not a regular file"},
       {"pd --case i --output " + folder, "is a folder"},
       {"pd --case i --output " + model, "is the input --model"},
       {"pd --case i --output no/such/folder/x.csv", "not an existing folder"},
       {"gait --output /dev/null", "not an existing folder"},
       {"pd --case i --output " + kept, "is read-only"},
-  };
-  for (const Case& c : cases) {
-    INFO(c.arguments);
-    const Result r = run(folder, c.arguments, 30);
-    INFO(r.output);
-    CHECK(r.code == 1);
-    CHECK_THAT(r.output, Contains(c.message));
-  }
+  });
   CHECK(outputs(folder).empty());
   std::ifstream in(kept);
   std::string line;

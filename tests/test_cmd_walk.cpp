@@ -1,5 +1,6 @@
 // `heeltoe walk` from the command line: the paper's walking scenario end to end into CSV, every phase change logged;
-// failed runs write nothing and exit non-zero.
+// failed runs write nothing and exit non-zero; bad options, scenario values and outputs are refused before the run,
+// naming the option or `file:line: [section] key`; a long run shows its progress.
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -20,14 +21,7 @@
 
 namespace {
 
-// Each test case writes into its own empty folder under the test output folder (ctest runs them in parallel: a
-// shared log or a shared folder would let one case read the other's files).
-std::string fresh_folder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::path(HEELTOE_TEST_OUTPUT_DIR) / name;
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder.string();
-}
+using test::fresh_folder;
 
 // Fields of one CSV line (the walker's CSV never quotes a field that holds a comma in these tests' columns, but
 // descriptive phase names are plain text; a quoted field is unquoted here).
@@ -205,12 +199,9 @@ TEST_CASE("heeltoe walk: options and scenario values that would hang or run away
   const std::string joints = scenario_copy(folder, "joints.scn", "controller", "knee_force_joints = 0 1 2 99");
   const std::string gravity = scenario_copy(folder, "gravity.scn", "physics", "gravity = 1e300");
   const std::string no_samples = scenario_copy(folder, "no_samples.scn", "run", "sample_interval = 0");
-  struct Case {
-    std::string arguments, message;
-  };
   // Before: --step 1e-300 and the two sample intervals hung (or would have written 200 GB), --end nan showed
   // simulate_cvode, --rtol 1e300 a mass matrix, gravity and the joint numbers a library function.
-  const Case cases[] = {
+  test::check_refused(folder, "walk ", {
       {"--end nan", "--end needs a number, got 'nan'"},
       {"--end inf", "--end inf is outside [-1e+06, 1e+06]"},
       {"--end -1", "--end -1 is before the scenario's start time 0 s"},
@@ -235,15 +226,7 @@ TEST_CASE("heeltoe walk: options and scenario values that would hang or run away
        "[run] end 20 s / [run] sample_interval 1e-09 s makes 20000000001 rows of the state file, more than the 100000"},
       {"--scenario " + joints, "joints.scn:42: [controller] knee_force_joints: joint number 99 is not one of"},
       {"--scenario " + gravity, "gravity.scn:19: [physics] gravity: must be in [0.001, 1000]"},
-  };
-  for (const Case& c : cases) {
-    INFO(c.arguments);
-    const test::CliResult r = test::run_cli(folder, "walk " + c.arguments, 30);
-    INFO(r.output);
-    CHECK(r.code == 1);
-    CHECK_THAT(r.output, Contains(c.message));
-    CHECK_FALSE(test::shows_internals(r.output));
-  }
+  });
   std::vector<std::string> left = test::outputs(folder);
   std::sort(left.begin(), left.end());
   CHECK(left == std::vector<std::string>{"fine_sample.scn", "gravity.scn", "joints.scn", "no_samples.scn",
@@ -263,12 +246,9 @@ TEST_CASE("heeltoe walk: outputs that are not regular files, inputs, shared or u
   std::filesystem::permissions(read_only, std::filesystem::perms::owner_read);
   std::filesystem::create_directories(folder + "/a_folder");
   const std::string original_scenario = slurp(scenario), original_urdf = slurp(urdf);
-  struct Case {
-    std::string arguments, message;
-  };
   // Before: the scenario and the URDF were overwritten, the same file for both kept only the events, and a failed
   // events file left the complete state file behind.
-  const Case cases[] = {
+  test::check_refused(folder, "walk --end 0.5 ", {
       {"--state-csv /dev/null", "--state-csv '/dev/null' exists and is not a regular file"},
       {"--events-csv /dev/null", "--events-csv '/dev/null' exists and is not a regular file"},
       {"--scenario " + device, "[output] events_csv '/dev/null' exists and is not a regular file"},
@@ -279,14 +259,7 @@ TEST_CASE("heeltoe walk: outputs that are not regular files, inputs, shared or u
       {"--events-csv no/such/folder/e.csv", "'no/such/folder', which is not an existing folder"},
       {"--events-csv a_folder", "--events-csv 'a_folder' is a folder"},
       {"--state-csv " + read_only, "is read-only"},
-  };
-  for (const Case& c : cases) {
-    INFO(c.arguments);
-    const test::CliResult r = test::run_cli(folder, "walk --end 0.5 " + c.arguments, 30);
-    INFO(r.output);
-    CHECK(r.code == 1);
-    CHECK_THAT(r.output, Contains(c.message));
-  }
+  });
   CHECK(slurp(scenario) == original_scenario);
   CHECK(slurp(urdf) == original_urdf);
   CHECK(slurp(read_only) == "kept\n");
