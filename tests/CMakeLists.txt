@@ -4,6 +4,14 @@ include(Catch)
 # One executable for the whole suite; ctest sees each TEST_CASE. The oracle check has its own program (below).
 file(GLOB HEELTOE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM HEELTOE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_pinocchio_oracle.cpp)
+# catch_discover_tests cuts a test case's name at ';' (CMake's list separator): the test it adds names no test case
+# and passes without running anything. Such a name is refused here.
+foreach(source ${HEELTOE_TEST_SOURCES})
+  file(STRINGS ${source} cut_names REGEX "TEST_CASE\\(\"[^\"]*[;]")
+  if(cut_names)
+    message(FATAL_ERROR "${source}: a TEST_CASE name holds ';', which ctest would cut (use a comma): ${cut_names}")
+  endif()
+endforeach()
 add_executable(heeltoe_tests main.cpp ${HEELTOE_TEST_SOURCES})
 target_link_libraries(heeltoe_tests PRIVATE heeltoe heeltoe_flags Catch2::Catch2)
 target_include_directories(heeltoe_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -225,7 +225,7 @@ TEST_CASE("Numerical IK uses the toe joint's redundancy to reach a toe pose a fl
   CHECK_THROWS_AS(NumericalIk(m, "no_such_frame", kRightLeg), ModelError);
 }
 
-TEST_CASE("Numerical IK: joint weights steer the redundancy; bad options and geometry are errors", "[ik]") {
+TEST_CASE("Numerical IK: joint weights steer the redundancy, and bad options and geometry are errors", "[ik]") {
   const Biped& b = biped();
   const Model& m = b.model;
   Data data(m);

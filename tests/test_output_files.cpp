@@ -58,7 +58,7 @@ TEST_CASE("output plan: regular files only, no input overwritten, no file shared
   }
 }
 
-TEST_CASE("CSV writer: refuses targets that are not regular files; commit_together publishes all or none", "[io]") {
+TEST_CASE("CSV writer: refuses targets that are not regular files, and commit_together publishes all or none", "[io]") {
   CHECK_THROWS_WITH(heeltoe::CsvWriter("/dev/null", {"a"}), Contains("/dev/null: exists and is not a regular file"));
   const std::string folder = fresh_folder("commit_together");
   const std::string first = folder + "/first.csv", second = folder + "/second.csv";

@@ -157,7 +157,7 @@ TEST_CASE("magnitudes that would overflow later, and mass-less inertia, are refu
   CHECK(report.massless_inertia == std::vector<std::string>{"b"});
 }
 
-TEST_CASE("<mimic> joints are refused unless loaded as independent; a mimic of a missing joint never loads", "[urdf]") {
+TEST_CASE("<mimic> joints are refused unless loaded as independent, and a mimic of a missing joint never loads", "[urdf]") {
   const std::string missing = two_links("", "<mimic joint='ghost' multiplier='2'/>");
   UrdfOptions independent;
   independent.mimic_as_independent = true;
