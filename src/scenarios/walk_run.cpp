@@ -78,7 +78,7 @@ void write_event_rows(CsvWriter& events, const WalkScenario& scenario, const Wal
   }
   if (run.simulation.reason == StopReason::EndTime) {
     events.number(run.simulation.time).text(walker.phase()).text("end").text("end time");
-    events.number(walker.heel_x(1 - walker.rear_leg()));
+    events.number(walker.heel_x(1 - walker.rear_leg(), run.simulation.state.data()));
     events.end_row();
   }
 }
@@ -89,10 +89,10 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   WalkRunResult run;
-  Walker walker(scenario);
+  Walker walker(scenario, options.controller);
   const std::vector<double> x0 = walker.initial_state();
   run.phases.push_back(walker.phase());
-  const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg());
+  const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg(), x0.data());
 
   // Outputs (temporary files until the run succeeds: then both appear together, else neither).
   const WalkOutputs outputs = open_outputs(scenario, walker, options.write_files);
