@@ -1,6 +1,8 @@
 // One walking run from a scenario to its CSV files: the Walker on the scenario's integrator, samples into the state
-// CSV, events into the event CSV (columns in docs/cli.md), both committed only when the run ends as a simulation
-// should (its end time, or a turnover); any other stop leaves no output and is reported as a failure.
+// CSV, events into the event CSV (columns in docs/cli.md). Both files are checked before the run (OutputPlan: regular
+// files, neither the scenario nor its URDF, not one file for both) and opened as temporary files, then renamed into
+// place together only when the run ends as a simulation should (its end time, or a turnover); any other stop leaves
+// no output and is reported as a failure.
 #pragma once
 
 #include <functional>
