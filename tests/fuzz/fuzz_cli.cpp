@@ -1,8 +1,8 @@
 // libFuzzer target: the option reading of `heeltoe demo`, `gait`, `pd` and `walk` (what each does before it runs:
 // walk also reads its scenario file and checks its outputs, without writing any). The input's first byte chooses the
 // command, the rest split at zero bytes is argv. Only heeltoe::Error may come out, and its message must not show a
-// C++ name. Arguments that name a device or /proc are skipped: reading /dev/stdin as a scenario would wait for
-// the fuzzer's own input.
+// C++ name. Arguments that could name a file outside the fuzzer's working folder (an absolute path, or one with
+// "..") are skipped: a pipe or /dev/stdin read as a scenario or model would wait for ever, as it should.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   argv.push_back(nullptr);
   const int argc = static_cast<int>(words.size());
   for (const std::string& w : words)
-    if (w.find("/dev") != std::string::npos || w.find("/proc") != std::string::npos) return 0;
+    if ((!w.empty() && w[0] == '/') || w.find("..") != std::string::npos) return 0;
   try {
     switch (data[0] % 4) {
       case 0: heeltoe::cli::check_demo_options(argc, argv.data()); break;
