@@ -1,11 +1,16 @@
 #include "heeltoe/control/biped_gait_controller.hpp"
 
+#include "heeltoe/core/error.hpp"
+
 namespace heeltoe {
 
 BipedGaitController::BipedGaitController(const Model& model, const ContactSet& contacts, const BipedLayout& layout,
                                          const PuppetParameters& puppet, bool feedback,
                                          const WalkingFeedbackParameters& parameters, int stance_leg)
-    : stance_leg_(stance_leg), support_(stance_leg) {
+    : stance_leg_(stance_leg), support_(stance_leg), until_contact_(puppet.knee_force_until_contact) {
+  if (feedback && until_contact_)
+    throw ArgumentError("BipedGaitController: knee_force_until_contact is a reading of the puppet input alone, not "
+                        "of the feedback controller");
   if (feedback)
     feedback_ = std::make_unique<WalkingFeedbackController>(model, contacts, parameters, puppet, layout);
   else
@@ -28,7 +33,7 @@ void BipedGaitController::torque(double t, ConstVectorRef q, ConstVectorRef v, c
     context.swing = swing_;
     feedback_->torque(workspace, q, v, context, tau);
   } else {
-    puppet_->torque(workspace, q, t, phase_origin_, support_, tau);
+    puppet_->torque(workspace, q, t, phase_origin_, support_, tau, knee_force_on_);
   }
 }
 
@@ -40,6 +45,14 @@ void BipedGaitController::start(double t, ConstVectorRef, ConstVectorRef, const 
   const ContactModes& c = sensors.committed;
   const bool point = c[heel_[w]].active() || c[toe_[w]].active();
   swing_ = c[sole_[w]].active() ? SwingPhase::PushOff : point ? SwingPhase::ToeOff : SwingPhase::Air;
+  knee_force_on_ = true;
+  swing_was_airborne_ = !swing_touches(c);
+  for (int leg = 0; leg < 2; ++leg) was_flat_sticking_[leg] = c[sole_[leg]].mode == ContactMode::Sticking;
+}
+
+bool BipedGaitController::swing_touches(const ContactModes& c) const {
+  const int w = 1 - support_;
+  return c[sole_[w]].active() || c[heel_[w]].active() || c[toe_[w]].active();
 }
 
 void BipedGaitController::on_event(double t, ConstVectorRef, ConstVectorRef, const ContactSensors& sensors) {
@@ -48,16 +61,31 @@ void BipedGaitController::on_event(double t, ConstVectorRef, ConstVectorRef, con
     if (feedback_->on_event(sensors.committed, support_, swing_)) phase_origin_ = t;
     return;
   }
-  // Puppet: the support passes to the foot that is flat and sticking while the other is not (entry into IV).
+  // Puppet: the support passes to a foot that has just come down flat and sticking while the other is not (the
+  // entry into IV). A foot that was already flat and sticking does not take it when the other one lifts its heel:
+  // the support would otherwise swap back and forth as two flat feet unload in turn.
   const ContactModes& c = sensors.committed;
+  bool flat_sticking[2];
+  for (int leg = 0; leg < 2; ++leg) flat_sticking[leg] = c[sole_[leg]].mode == ContactMode::Sticking;
+  const bool was[2] = {was_flat_sticking_[0], was_flat_sticking_[1]};
+  was_flat_sticking_[0] = flat_sticking[0];
+  was_flat_sticking_[1] = flat_sticking[1];
   for (int leg = 0; leg < 2; ++leg) {
-    const bool mine = c[sole_[leg]].mode == ContactMode::Sticking;
-    const bool other = c[sole_[1 - leg]].mode == ContactMode::Sticking;
+    const bool mine = flat_sticking[leg] && !was[leg];
+    const bool other = flat_sticking[1 - leg];
     if (mine && !other && support_ != leg) {
       support_ = leg;
       phase_origin_ = t;
+      // A new step: f_K acts on the new swing leg, which starts on the ground.
+      knee_force_on_ = true;
+      swing_was_airborne_ = false;
+      return;
     }
   }
+  // The literal reading: f_K stops once the floating foot, having been in the air, attaches to the ground.
+  if (!until_contact_) return;
+  if (!swing_touches(c)) swing_was_airborne_ = true;
+  else if (swing_was_airborne_) knee_force_on_ = false;
 }
 
 }  // namespace heeltoe
