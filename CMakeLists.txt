@@ -75,6 +75,10 @@ install(FILES ${PROJECT_BINARY_DIR}/heeltoeConfig.cmake ${PROJECT_BINARY_DIR}/he
 if(EXISTS ${PROJECT_SOURCE_DIR}/models)
   install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heeltoe/models)
 endif()
+# The shipped scenarios beside the models: their `urdf = ../models/…` resolves there too.
+if(EXISTS ${PROJECT_SOURCE_DIR}/scenarios)
+  install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heeltoe/scenarios)
+endif()
 
 if(HEELTOE_BUILD_APPS)
   add_subdirectory(apps)

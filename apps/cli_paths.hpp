@@ -1,5 +1,6 @@
-// Where the command finds the robots of models/: beside an installed command (<prefix>/share/heeltoe/models, as
-// `cmake --install` puts them), else in the source tree it was built from.
+// Where the command finds the robots of models/ and the scenarios of scenarios/: beside an installed command
+// (<prefix>/share/heeltoe/models and …/scenarios, as `cmake --install` puts them), else in the source tree it was
+// built from.
 #pragma once
 
 #include <unistd.h>
@@ -22,5 +23,7 @@ inline std::string models_dir() {
   }
   return HEELTOE_MODELS_DIR;
 }
+
+inline std::string scenarios_dir() { return models_dir() + "/../scenarios"; }
 
 }  // namespace heeltoe::cli

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_paths.hpp"
 #include "commands.hpp"
 #include "heeltoe/io/output_files.hpp"
 #include "heeltoe/io/urdf.hpp"
@@ -61,7 +62,7 @@ struct Override {
 // The command line, checked.
 struct WalkOptions {
   bool help = false, quiet = false, allow_large = false;
-  std::string scenario_path = HEELTOE_MODELS_DIR "/../scenarios/maeba_walk.scn";
+  std::string scenario_path = scenarios_dir() + "/maeba_walk.scn";
   std::string state_csv, events_csv, integrator;   // empty: the scenario's
   Override end, rtol, atol, step;
 };

@@ -50,4 +50,11 @@ if(WITH_COMMAND)
   if(at EQUAL -1)
     message(FATAL_ERROR "install test: the installed 'heeltoe demo' did not load the installed model: ${out}")
   endif()
+  # `heeltoe walk` without --scenario runs the installed copy of the paper's scenario (its URDF beside it).
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${prefix}/bin/heeltoe walk --end 0.05
+    --state-csv ${WORK_DIR}/installed_walk_state.csv --events-csv ${WORK_DIR}/installed_walk_events.csv --quiet
+    WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK_DIR}/installed_walk_state.csv)
+    message(FATAL_ERROR "install test: the installed 'heeltoe walk' failed (${rc}): ${err}")
+  endif()
 endif()

@@ -548,3 +548,27 @@ TEST_CASE("a guard at zero that departs only at third order is held in a dead ba
     CHECK(r_down.events[0].to_mode == "landed");
   }
 }
+
+TEST_CASE("steps and sample intervals that cannot advance time are refused, not looped on", "[hybrid]") {
+  // A library user's options that the scenario reader would refuse: t + h == t at t_end would never finish.
+  for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::FixedStep}) {
+    Ball ball(0.5);
+    IntegratorOptions o;
+    o.kind = kind;
+    o.sample_interval = 1e-300;
+    CHECK_THROWS_WITH(heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 1.0, o), Catch::Contains("sample_interval"));
+    o.sample_interval = -1.0;
+    CHECK_THROWS_WITH(heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 1.0, o), Catch::Contains("sample_interval"));
+    o.sample_interval = 0.01;
+    o.passage_step = 0.0;
+    CHECK_THROWS_WITH(heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 1.0, o), Catch::Contains("passage_step"));
+  }
+  Ball ball(0.5);
+  IntegratorOptions o;
+  o.kind = IntegratorKind::FixedStep;
+  o.fixed_step = 1e-300;
+  CHECK_THROWS_WITH(heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 1.0, o), Catch::Contains("fixed_step"));
+  // A step that does advance t: fine.
+  o.fixed_step = 1e-3;
+  CHECK(heeltoe::simulate(ball, 0.0, {0.1, 0.0}, 0.01, o).reason == StopReason::EndTime);
+}

@@ -1,5 +1,6 @@
 #include "event_handling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -77,6 +78,17 @@ void check_simulation_arguments(const HybridSystem& system, double t0, const std
   if (options.max_jacobian_age < 1) throw ArgumentError(f + ": max_jacobian_age must be at least 1");
   if (options.zeno_event_count < 2 || options.max_cascade < 0)
     throw ArgumentError(f + ": zeno_event_count must be at least 2 and max_cascade non-negative");
+  // Steps and sample intervals that cannot advance t at the end time (t + h == t in double) would never finish.
+  const double t_far = std::max(std::abs(t0), std::abs(t_end));
+  auto advances = [&](double h) { return t_far + h != t_far; };
+  if (!std::isfinite(options.sample_interval) || options.sample_interval < 0.0 ||
+      (options.sample_interval > 0.0 && !advances(options.sample_interval)))
+    throw ArgumentError(f + ": sample_interval must be 0 (no periodic samples) or a step that advances t at t_end");
+  if (options.kind == IntegratorKind::FixedStep &&
+      (!std::isfinite(options.fixed_step) || !(options.fixed_step > 0.0) || !advances(options.fixed_step)))
+    throw ArgumentError(f + ": fixed_step must be positive and advance t at t_end");
+  if (!(options.passage_step > 0.0) || !advances(options.passage_step) || !(options.max_passage_time >= 0.0))
+    throw ArgumentError(f + ": passage_step must be positive and advance t, max_passage_time non-negative");
 }
 
 EventHandling::EventHandling(HybridSystem& system, const IntegratorOptions& options, SimulationResult& result)
