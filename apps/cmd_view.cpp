@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_paths.hpp"
 #include "commands.hpp"
 #include "heeltoe/io/file_writer.hpp"
 #include "heeltoe/io/output_files.hpp"
@@ -33,8 +34,8 @@ events, and a plot of any column (docs/viewer.md).
 options:
   --events FILE     the run's event CSV (default: RUN_events.csv beside RUN_state.csv, if there)
   --no-events       no event file (the phase bands then come from the state file's phase column)
-  --scenario FILE   the scenario that wrote the run (default: the shipped scenario of scenarios/ whose [output]
-                    state_csv has the state file's name)
+  --scenario FILE   the scenario that wrote the run (default: the shipped scenario of scenarios/, or of
+                    <prefix>/share/heeltoe/scenarios, whose [output] state_csv has the state file's name)
   --base B          auto (default: from the q columns), planar (q.base_x, q.base_z, q.base_pitch) or floating
                     (q.root_joint.x, .y, .z, .qx, .qy, .qz, .qw)
   -o, --output FILE the page (default: RUN.html beside RUN_state.csv)
@@ -107,9 +108,10 @@ ViewOptions parse_view(int argc, char** argv) {
   return o;
 }
 
-// The shipped scenario whose [output] state_csv names a file of this name, or "".
+// The shipped scenario (scenarios/, or beside an installed command) whose [output] state_csv names a file of this
+// name, or "".
 std::string shipped_scenario_for(const std::string& state) {
-  const std::string folder = HEELTOE_MODELS_DIR "/../scenarios";
+  const std::string folder = scenarios_dir();
   DIR* dir = ::opendir(folder.c_str());
   if (!dir) return "";
   std::vector<std::string> files;

@@ -1,5 +1,6 @@
 #include "event_handling.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -77,6 +78,17 @@ void check_simulation_arguments(const HybridSystem& system, double t0, const std
   if (options.max_jacobian_age < 1) throw ArgumentError(f + ": max_jacobian_age must be at least 1");
   if (options.zeno_event_count < 2 || options.max_cascade < 0)
     throw ArgumentError(f + ": zeno_event_count must be at least 2 and max_cascade non-negative");
+  // Steps and sample intervals that cannot advance t at the end time (t + h == t in double) would never finish.
+  const double t_far = std::max(std::abs(t0), std::abs(t_end));
+  auto advances = [&](double h) { return t_far + h != t_far; };
+  if (!std::isfinite(options.sample_interval) || options.sample_interval < 0.0 ||
+      (options.sample_interval > 0.0 && !advances(options.sample_interval)))
+    throw ArgumentError(f + ": sample_interval must be 0 (no periodic samples) or a step that advances t at t_end");
+  if (options.kind == IntegratorKind::FixedStep &&
+      (!std::isfinite(options.fixed_step) || !(options.fixed_step > 0.0) || !advances(options.fixed_step)))
+    throw ArgumentError(f + ": fixed_step must be positive and advance t at t_end");
+  if (!(options.passage_step > 0.0) || !advances(options.passage_step) || !(options.max_passage_time >= 0.0))
+    throw ArgumentError(f + ": passage_step must be positive and advance t, max_passage_time non-negative");
 }
 
 EventHandling::EventHandling(HybridSystem& system, const IntegratorOptions& options, SimulationResult& result)
@@ -173,6 +185,16 @@ bool EventHandling::reset_and_cascade(double& t, std::vector<double>& x, std::ve
     if (depth > options_.max_cascade) {
       // Resets that keep changing the state while a guard heads straight back to its firing side: events pile up
       // at one instant (Zeno). A reset that changes nothing, or leaves a guard beyond the band: a wrong mode.
+      if (state_changed && !beyond_band_ && pass_accumulation(t, x)) {
+        // Events piling up at one instant, stepped through by the system (contract point 5).
+        fired = guards_on_firing_side(t, x);
+        if (fired.empty()) {
+          sample(t, x, SampleKind::AfterEvent);
+          return true;
+        }
+        depth = -1;
+        continue;
+      }
       if (state_changed && !beyond_band_) {
         stop(StopReason::Zeno, t,
              std::to_string(options_.max_cascade + 1) + " events within 0 s at one instant: guard(s) '" +
@@ -214,6 +236,16 @@ bool EventHandling::reset_and_cascade(double& t, std::vector<double>& x, std::ve
     while (static_cast<int>(recent_event_times_.size()) > options_.zeno_event_count) recent_event_times_.pop_front();
     if (static_cast<int>(recent_event_times_.size()) == options_.zeno_event_count &&
         t - recent_event_times_.front() <= options_.zeno_window) {
+      // Impacts accumulating: the system may step through the accumulation (contract point 5), else Zeno.
+      if (pass_accumulation(t, x)) {
+        fired = guards_on_firing_side(t, x);
+        if (fired.empty()) {
+          sample(t, x, SampleKind::AfterEvent);
+          return true;
+        }
+        depth = -1;
+        continue;
+      }
       sample(t, x, SampleKind::AfterEvent);
       std::ostringstream why;
       why << options_.zeno_event_count << " events within " << (t - recent_event_times_.front())
@@ -234,6 +266,23 @@ bool EventHandling::reset_and_cascade(double& t, std::vector<double>& x, std::ve
       return true;
     }
   }
+}
+
+bool EventHandling::pass_accumulation(double& t, std::vector<double>& x) {
+  Event event;
+  event.time = t;
+  event.from_mode = system_.mode_name();
+  event.cascade = true;
+  const ResetOutcome outcome = system_.pass_accumulation(t, x.data());
+  if (!(outcome.time_advanced > 0.0)) return false;
+  ++result_.stats.resets;
+  t += outcome.time_advanced;
+  recent_event_times_.clear();
+  event.to_mode = system_.mode_name();
+  event.condition = outcome.condition;
+  result_.events.push_back(event);
+  if (options_.on_event) options_.on_event(result_.events.back());
+  return true;
 }
 
 bool EventHandling::start(double& t, std::vector<double>& x) {
