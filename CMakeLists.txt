@@ -7,6 +7,7 @@ option(HEELTOE_BUILD_APPS "Build the heeltoe command" ON)
 option(HEELTOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEELTOE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; tools/fuzz.sh)" OFF)
 option(HEELTOE_NATIVE "Compile for this processor (-march=native); consumers must then use the same flags" OFF)
+option(HEELTOE_PYTHON_MODULE "Build the Python package heeltoe (python/, nanobind; docs/python.md)" OFF)
 set(HEELTOE_PYTHON "" CACHE FILEPATH "Python with Pinocchio (pin) and example-robot-data for the oracle tests")
 
 set(CMAKE_CXX_STANDARD 17)
@@ -80,6 +81,10 @@ if(HEELTOE_BUILD_APPS)
   add_subdirectory(apps)
   # The walking simulator's timing program (bench/walk; docs/benchmarks.md).
   add_subdirectory(bench/walk)
+endif()
+if(HEELTOE_PYTHON_MODULE)
+  # The Python package, at the top beside apps/ (it binds every layer).
+  add_subdirectory(python)
 endif()
 if(HEELTOE_BUILD_TESTS)
   enable_testing()

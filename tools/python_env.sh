@@ -15,7 +15,10 @@ if [ "$#" -ne 1 ] || [ -z "$1" ]; then
 fi
 
 PYTHON=${PYTHON:-python3}
-PACKAGES=(pin==4.1.0 example-robot-data==6.0.0 numpy matplotlib)
+# The oracle and the plots; then the Python package's build (nanobind, scikit-build-core), its tests (pytest) and
+# its tables and studies (pandas, Dask distributed): docs/python.md.
+PACKAGES=(pin==4.1.0 example-robot-data==6.0.0 numpy matplotlib
+          nanobind==3.1.0 scikit-build-core==1.1.2 pytest==9.2.0 pandas==3.1.1 dask==2026.8.0 distributed==2026.8.0)
 STAMP_TEXT="heeltoe-oracle: ${PACKAGES[*]}"
 
 mkdir -p "$(dirname -- "$1")"
@@ -51,7 +54,7 @@ if ! venv_ok; then
 fi
 
 if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$STAMP_TEXT" ] \
-   || ! "$VPY" -c 'import pinocchio, numpy' >/dev/null 2>&1; then
+   || ! "$VPY" -c 'import pinocchio, numpy, nanobind, pandas, distributed' >/dev/null 2>&1; then
   rm -f -- "$STAMP"
   echo "python_env.sh: installing ${PACKAGES[*]} into $VENV (log: $LOG)" >&2
   if ! "$VPY" -m pip install --disable-pip-version-check --no-input "${PACKAGES[@]}" >"$LOG" 2>&1; then
@@ -59,7 +62,7 @@ if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$STAMP_TEXT" ] \
     tail -n 30 "$LOG" >&2
     exit 1
   fi
-  "$VPY" -c 'import pinocchio, numpy' >&2
+  "$VPY" -c 'import pinocchio, numpy, nanobind, pandas, distributed' >&2
   printf '%s\n' "$STAMP_TEXT" >"$STAMP"
 fi
 

@@ -33,12 +33,13 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   Walker walker(scenario);
   const std::vector<double> x0 = walker.initial_state();
   run.phases.push_back(walker.phase());
-  const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg());
+  run.start_front_heel_x = walker.heel_x(1 - walker.rear_leg());
+  run.state_columns = state_columns(walker);
 
   // Outputs (temporary files until the run succeeds).
   std::unique_ptr<CsvWriter> states, events;
   if (options.write_files && !scenario.state_csv.empty())
-    states = std::make_unique<CsvWriter>(scenario.state_csv, state_columns(walker));
+    states = std::make_unique<CsvWriter>(scenario.state_csv, run.state_columns);
 
   // Samples: one CSV row each, residual maxima, progress about once per wall second.
   auto last_progress = wall_start;
@@ -86,6 +87,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     run.phases.back() = "turnover";
   }
   run.succeeded = reason == StopReason::EndTime || run.turned_over;
+  run.end_front_heel_x = walker.heel_x(1 - walker.rear_leg());
   std::string rear = "";
   for (const WalkEvent& e : run.events) {
     if (e.heel_strike) ++run.heel_strikes;
@@ -101,7 +103,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     events = std::make_unique<CsvWriter>(scenario.events_csv,
                                          std::vector<std::string>{"t", "from", "to", "condition", "heel_x"});
     events->number(scenario.start_time).text("start").text(run.phases.front()).text("initial state");
-    events->number(initial_front_heel_x);
+    events->number(run.start_front_heel_x);
     events->end_row();
     for (const WalkEvent& e : run.events) {
       events->number(e.time).text(e.from).text(e.to).text(e.condition).number(e.heel_x);
@@ -109,7 +111,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     }
     if (reason == StopReason::EndTime) {
       events->number(run.simulation.time).text(walker.phase()).text("end").text("end time");
-      events->number(walker.heel_x(1 - walker.rear_leg()));
+      events->number(run.end_front_heel_x);
       events->end_row();
     }
     events->commit();

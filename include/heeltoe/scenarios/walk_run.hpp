@@ -34,6 +34,12 @@ struct WalkRunResult {
   double wall_seconds = 0.0;       // the whole run, CSV writing included
   long solves = 0;                 // KKT solves
   long passages = 0;               // instants with no consistent contact mode, stepped through (Painlevé's rule)
+  // For callers that keep the samples themselves (WalkRunOptions::on_sample, the Python package): the state CSV's
+  // columns, and the world x of the front heel at the start and at the end (m), the event CSV's first and last
+  // heel_x.
+  std::vector<std::string> state_columns;
+  double start_front_heel_x = 0.0;
+  double end_front_heel_x = 0.0;
 };
 
 // Runs the scenario. Throws for a bad scenario or model (before any output is written); a failed run is reported
