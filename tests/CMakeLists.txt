@@ -66,6 +66,23 @@ else()
   set_tests_properties(oracle_pinocchio PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle)
 endif()
 
+# The Python package's tests (tests/python, pytest): one ctest test per file, with the build's package on the path
+# and the command for the CSV comparisons. They need the module (HEELTOE_PYTHON_MODULE) and the venv's Python.
+if(HEELTOE_PYTHON_MODULE AND HEELTOE_PYTHON AND HEELTOE_BUILD_APPS)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test IN LISTS python_tests)
+    get_filename_component(name ${test} NAME_WE)
+    add_test(NAME python_${name} COMMAND ${HEELTOE_PYTHON} -m pytest -q -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HEELTOE_CLI=$<TARGET_FILE:heeltoe_cli>")
+  endforeach()
+  list(LENGTH python_tests python_count)
+  message(STATUS "heeltoe: ${python_count} Python test files (tests/python)")
+elseif(HEELTOE_PYTHON_MODULE)
+  message(STATUS "heeltoe: the Python tests need HEELTOE_PYTHON (the venv of tools/python_env.sh)")
+endif()
+
 # Install test: install this build into a fresh prefix and build an outside project against it (tests/consumer).
 set(consumer_flags "")
 if(HEELTOE_SANITIZE)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what heeltoe needs on Debian 12 (only what is missing), then configures and builds it.
 #   tools/setup.sh [build-dir] [extra cmake arguments...]
-# Environment: HEELTOE_WITH_PYTHON=1 also prepares the Python environment with Pinocchio for the oracle tests and
-# the plotting scripts (in <build-dir>/venv); HEELTOE_WITH_FUZZ=1 also installs clang-14, its libFuzzer runtime and
+# Environment: HEELTOE_WITH_PYTHON=1 also prepares the Python environment (in <build-dir>/venv) with Pinocchio for
+# the oracle tests and the plotting scripts, builds the Python package heeltoe in <build-dir>/python and installs it
+# into that environment (docs/python.md); HEELTOE_WITH_FUZZ=1 also installs clang-14, its libFuzzer runtime and
 # OpenMP (which SUNDIALS' CMake package asks for) for tools/fuzz.sh.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -12,6 +13,8 @@ shift || true
 # System packages, installed only when missing (HEELTOE_WITH_FUZZ=1 adds clang-14, libFuzzer, OpenMP).
 packages=(build-essential cmake ninja-build libeigen3-dev liburdfdom-dev libsundials-dev catch2 python3 python3-venv)
 [ "${HEELTOE_WITH_FUZZ:-0}" = "1" ] && packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+# The Python package's extension module needs Python's headers (Debian's, for Debian's python3).
+[ "${HEELTOE_WITH_PYTHON:-0}" = "1" ] && packages+=(python3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -28,8 +31,16 @@ fi
 cmake_args=()
 if [ "${HEELTOE_WITH_PYTHON:-0}" = "1" ]; then
   python="$(bash "$here/tools/python_env.sh" "$build/venv" | tail -n 1)"
-  cmake_args+=("-DHEELTOE_PYTHON=$python")
+  cmake_args+=("-DHEELTOE_PYTHON=$python" "-DHEELTOE_PYTHON_MODULE=ON")
 fi
 
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${cmake_args[@]}" "$@" >&2
 cmake --build "$build" -j "$(nproc)" >&2
+
+# The package built in <build>/python, installed into the venv as a path entry (the module links this build's
+# library; `pip install .` makes a wheel instead, docs/python.md).
+if [ "${HEELTOE_WITH_PYTHON:-0}" = "1" ]; then
+  site="$("$python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+  printf '%s\n' "$build/python" >"$site/heeltoe-build.pth"
+  "$python" -c 'import heeltoe' >&2
+fi

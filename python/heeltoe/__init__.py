@@ -4,7 +4,7 @@
     model = ht.load_urdf("models/maeba_biped/maeba_biped.urdf", ht.Base.Planar)
     data = ht.Data(model)
     q = model.neutral_configuration()
-    tau = ht.rnea(model, data, q, v, a)      # a read-only view of data.tau: .copy() what you keep
+    tau = ht.rnea(model, data, q, v, a)      # a new array; data.tau is the same numbers, a view without copy
 
 The C++ API (include/heeltoe/) under the same names, NumPy arrays in and out, heeltoe's errors as exceptions with
 the C++ messages; walking runs as NumPy arrays or pandas DataFrames (heeltoe.tables); parameter studies on Dask

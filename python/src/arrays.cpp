@@ -52,7 +52,7 @@ void check_data(const Model& model, const Data& data, const char* function) {
 
 namespace nanobind::detail {
 
-// Contiguous float64 arrays as they are; anything else through numpy.ascontiguousarray(src, dtype=float64).
+// Contiguous float64 arrays as they are; anything else through numpy.asarray(src, dtype=float64, order=C).
 bool type_caster<heeltoe::python::VectorArg>::from_python(handle src, uint32_t flags, cleanup_list* cleanup) noexcept {
   make_caster<heeltoe::python::InArray> direct;
   const uint32_t exact = flags & ~static_cast<uint32_t>(cast_flags::convert);
@@ -61,19 +61,18 @@ bool type_caster<heeltoe::python::VectorArg>::from_python(handle src, uint32_t f
     return true;
   }
   if (!(flags & static_cast<uint32_t>(cast_flags::convert))) return false;
-  PyObject* numpy = PyImport_ImportModule("numpy");
-  if (!numpy) {
-    PyErr_Clear();
-    return false;
+  // numpy.asarray(src, dtype="float64", order="C"): keeps the shape (a scalar stays 0-d), copies once.
+  object numpy = steal(PyImport_ImportModule("numpy"));
+  object converter = numpy.is_valid() ? steal(PyObject_GetAttrString(numpy.ptr(), "asarray")) : object();
+  object args = steal(PyTuple_Pack(1, src.ptr()));
+  object kwargs = steal(PyDict_New());
+  object converted;
+  if (converter.is_valid() && args.is_valid() && kwargs.is_valid()) {
+    object dtype = steal(PyUnicode_FromString("float64")), order = steal(PyUnicode_FromString("C"));
+    if (PyDict_SetItemString(kwargs.ptr(), "dtype", dtype.ptr()) == 0 &&
+        PyDict_SetItemString(kwargs.ptr(), "order", order.ptr()) == 0)
+      converted = steal(PyObject_Call(converter.ptr(), args.ptr(), kwargs.ptr()));
   }
-  object converter = steal(PyObject_GetAttrString(numpy, "ascontiguousarray"));
-  Py_DECREF(numpy);
-  if (!converter.is_valid()) {
-    PyErr_Clear();
-    return false;
-  }
-  object dtype = steal(PyUnicode_FromString("float64"));
-  object converted = steal(PyObject_CallFunctionObjArgs(converter.ptr(), src.ptr(), dtype.ptr(), nullptr));
   if (!converted.is_valid()) {
     PyErr_Clear();
     return false;

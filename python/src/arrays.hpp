@@ -1,5 +1,5 @@
 // NumPy arrays in and out of the binding. A vector argument is taken without a copy when it is a contiguous float64
-// array (any other array-like is converted once, as numpy.ascontiguousarray(x, float64) would); results that live in
+// array (any other array-like is converted once, as numpy.asarray(x, float64, order='C') would); results that live in
 // Data's workspaces are handed out as read-only views owned by the Data object, the way the C++ functions return a
 // reference into data.
 #pragma once

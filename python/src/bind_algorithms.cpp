@@ -1,4 +1,6 @@
-// The algorithms: f(model, data, q, v, ...) as in C++, results as read-only views of data's workspaces.
+// The algorithms: f(model, data, q, v, ...) as in C++. Each returns a new array holding its result (as Pinocchio's
+// Python API does), so that f(x) - f(y) means what it says; the workspace it was computed in stays readable without
+// a copy as a view, data.tau, data.mass_matrix, … (docs/python.md, "Arrays").
 #include <random>
 
 #include <nanobind/eigen/dense.h>
@@ -37,52 +39,47 @@ int frame_of(const Model& model, const FrameRef& frame, const char* function) {
   return index;
 }
 
-// The Python object of `data`, which owns the views handed out.
-nb::handle owner(Data& data) { return nb::find(&data); }
-
-nb::tuple derivative_views(const DynamicsDerivatives& d, nb::handle data) {
-  return nb::make_tuple(matrix_view(d.d_dq, data), matrix_view(d.d_dv, data), matrix_view(d.d_du, data));
+nb::tuple derivative_copies(const DynamicsDerivatives& d) {
+  return nb::make_tuple(MatrixX(d.d_dq), MatrixX(d.d_dv), MatrixX(d.d_du));
 }
 
 void bind_dynamics(nb::module_& m) {
   m.def("rnea", [](const Model& model, Data& data, VectorArg q, VectorArg v, VectorArg a) {
           check_data(model, data, "rnea");
-          return view(rnea(model, data, q.get("q", "rnea"), v.get("v", "rnea"), a.get("a", "rnea")), owner(data));
+          return VectorX(rnea(model, data, q.get("q", "rnea"), v.get("v", "rnea"), a.get("a", "rnea")));
         }, "model"_a, "data"_a, "q"_a, "v"_a, "a"_a,
-        "Inverse dynamics τ = M(q) a + h(q, v) (nv), a view of data.tau. Rigid-body terms only (no damping).");
+        "Inverse dynamics τ = M(q) a + h(q, v) (nv), also in data.tau. Rigid-body terms only (no damping).");
   m.def("nonlinear_effects", [](const Model& model, Data& data, VectorArg q, VectorArg v) {
           check_data(model, data, "nonlinear_effects");
-          return view(nonlinear_effects(model, data, q.get("q", "nonlinear_effects"), v.get("v", "nonlinear_effects")),
-                      owner(data));
-        }, "model"_a, "data"_a, "q"_a, "v"_a, "h(q, v) = C v + g (nv), a view of data.nonlinear.");
+          const char* f = "nonlinear_effects";
+          return VectorX(nonlinear_effects(model, data, q.get("q", f), v.get("v", f)));
+        }, "model"_a, "data"_a, "q"_a, "v"_a, "h(q, v) = C v + g (nv) (also in data.nonlinear).");
   m.def("gravity", [](const Model& model, Data& data, VectorArg q) {
           check_data(model, data, "gravity");
-          return view(gravity(model, data, q.get("q", "gravity")), owner(data));
-        }, "model"_a, "data"_a, "q"_a, "g(q) (nv), a view of data.gravity_torque.");
+          return VectorX(gravity(model, data, q.get("q", "gravity")));
+        }, "model"_a, "data"_a, "q"_a, "g(q) (nv) (also in data.gravity_torque).");
   m.def("crba", [](const Model& model, Data& data, VectorArg q) {
           check_data(model, data, "crba");
-          return matrix_view(crba(model, data, q.get("q", "crba")), owner(data));
-        }, "model"_a, "data"_a, "q"_a, "The mass matrix M(q) (nv × nv), a view of data.mass_matrix.");
+          return MatrixX(crba(model, data, q.get("q", "crba")));
+        }, "model"_a, "data"_a, "q"_a, "The mass matrix M(q) (nv × nv) (also in data.mass_matrix).");
   m.def("aba", [](const Model& model, Data& data, VectorArg q, VectorArg v, VectorArg tau) {
           check_data(model, data, "aba");
-          return view(aba(model, data, q.get("q", "aba"), v.get("v", "aba"), tau.get("tau", "aba")), owner(data));
+          return VectorX(aba(model, data, q.get("q", "aba"), v.get("v", "aba"), tau.get("tau", "aba")));
         }, "model"_a, "data"_a, "q"_a, "v"_a, "tau"_a,
-        "Forward dynamics q̈ = M⁻¹(τ − h) (nv), a view of data.ddq. Pass tau − D v for a damped model.");
+        "Forward dynamics q̈ = M⁻¹(τ − h) (nv) (also in data.ddq). Pass tau − D v for a damped model.");
   m.def("joint_damping_torque", [](const Model& model, VectorArg v) {
           return joint_damping_torque(model, v.get("v", "joint_damping_torque"));
         }, "model"_a, "v"_a, "D v (nv): the viscous joint friction of the model's damping.");
   m.def("rnea_derivatives", [](const Model& model, Data& data, VectorArg q, VectorArg v, VectorArg a) {
           check_data(model, data, "rnea_derivatives");
           const char* f = "rnea_derivatives";
-          return derivative_views(rnea_derivatives(model, data, q.get("q", f), v.get("v", f), a.get("a", f)),
-                                  owner(data));
+          return derivative_copies(rnea_derivatives(model, data, q.get("q", f), v.get("v", f), a.get("a", f)));
         }, "model"_a, "data"_a, "q"_a, "v"_a, "a"_a,
         "(∂τ/∂q, ∂τ/∂v, ∂τ/∂a = M), each nv × nv; ∂/∂q along the tangent of integrate.");
   m.def("aba_derivatives", [](const Model& model, Data& data, VectorArg q, VectorArg v, VectorArg tau) {
           check_data(model, data, "aba_derivatives");
           const char* f = "aba_derivatives";
-          return derivative_views(aba_derivatives(model, data, q.get("q", f), v.get("v", f), tau.get("tau", f)),
-                                  owner(data));
+          return derivative_copies(aba_derivatives(model, data, q.get("q", f), v.get("v", f), tau.get("tau", f)));
         }, "model"_a, "data"_a, "q"_a, "v"_a, "tau"_a, "(∂q̈/∂q, ∂q̈/∂v, ∂q̈/∂τ = M⁻¹), each nv × nv.");
 }
 
@@ -119,17 +116,17 @@ void bind_kinematics_functions(nb::module_& m) {
                              ReferenceFrame reference) {
           check_data(model, data, "frame_jacobian");
           const int f = frame_of(model, frame, "frame_jacobian");
-          return matrix_view(frame_jacobian(model, data, q.get("q", "frame_jacobian"), f, reference), owner(data));
+          return MatrixX(frame_jacobian(model, data, q.get("q", "frame_jacobian"), f, reference));
         }, "model"_a, "data"_a, "q"_a, "frame"_a, "reference"_a = ReferenceFrame::World,
-        "Frame Jacobian (6 × nv) mapping v to [ω; ṗ], a view of data.jacobian.");
+        "Frame Jacobian (6 × nv) mapping v to [ω; ṗ] (also in data.jacobian).");
 }
 
 void bind_whole_body(nb::module_& m) {
   m.def("center_of_mass", [](const Model& model, Data& data, VectorArg q) {
           check_data(model, data, "center_of_mass");
           const Vector3& c = center_of_mass(model, data, q.get("q", "center_of_mass"));
-          return vector_view(c.data(), 3, owner(data));
-        }, "model"_a, "data"_a, "q"_a, "World centre of mass (m, 3), a view of data.com.");
+          return Vector3(c);
+        }, "model"_a, "data"_a, "q"_a, "World centre of mass (m, 3) (also in data.com).");
   m.def("center_of_mass_velocity", [](const Model& model, Data& data, VectorArg q, VectorArg v) {
           check_data(model, data, "center_of_mass_velocity");
           const char* f = "center_of_mass_velocity";
@@ -137,9 +134,8 @@ void bind_whole_body(nb::module_& m) {
         }, "model"_a, "data"_a, "q"_a, "v"_a, "World centre-of-mass velocity (m/s, 3).");
   m.def("center_of_mass_jacobian", [](const Model& model, Data& data, VectorArg q) {
           check_data(model, data, "center_of_mass_jacobian");
-          return matrix_view(center_of_mass_jacobian(model, data, q.get("q", "center_of_mass_jacobian")),
-                             owner(data));
-        }, "model"_a, "data"_a, "q"_a, "J_com (3 × nv), a view of data.com_jacobian.");
+          return MatrixX(center_of_mass_jacobian(model, data, q.get("q", "center_of_mass_jacobian")));
+        }, "model"_a, "data"_a, "q"_a, "J_com (3 × nv) (also in data.com_jacobian).");
   m.def("kinetic_energy", [](const Model& model, Data& data, VectorArg q, VectorArg v) {
           check_data(model, data, "kinetic_energy");
           return kinetic_energy(model, data, q.get("q", "kinetic_energy"), v.get("v", "kinetic_energy"));

@@ -100,16 +100,14 @@ void bind_constrained_dynamics(nb::module_& m) {
       .def(nb::init<const Model&, const ContactSet&>(), "model"_a, "contacts"_a, nb::keep_alive<1, 2>(),
            nb::keep_alive<1, 3>())
       .def("solve",
-           [](nb::handle self, Data& data, VectorArg q, VectorArg v, VectorArg tau, const ContactModes& modes,
-              const Ground& ground, const DriftControl& drift) {
-             ConstrainedDynamics& solver = nb::cast<ConstrainedDynamics&>(self);
+           [](ConstrainedDynamics& solver, Data& data, VectorArg q, VectorArg v, VectorArg tau,
+              const ContactModes& modes, const Ground& ground, const DriftControl& drift) {
              check_data(solver.model(), data, "ConstrainedDynamics.solve");
              const char* f = "ConstrainedDynamics.solve";
-             return view(solver.solve(data, q.get("q", f), v.get("v", f), tau.get("tau", f), modes, ground, drift),
-                         self);
+             return VectorX(solver.solve(data, q.get("q", f), v.get("v", f), tau.get("tau", f), modes, ground, drift));
            },
            "data"_a, "q"_a, "v"_a, "tau"_a, "modes"_a, "ground"_a, "drift"_a = DriftControl(),
-           "Solves for q̈ (nv, a view owned by the solver). Raises SolverError naming the contacts when the active "
+           "Solves for q̈ (nv). Raises SolverError naming the contacts when the active "
            "rows are singular.")
       .def_prop_ro("forces", &ConstrainedDynamics::forces, "per contact, from the last solve")
       .def_prop_ro("rows", &ConstrainedDynamics::rows, "active rows m")

@@ -110,8 +110,8 @@ void workspace(nb::class_<Data>& c, const char* name, Getter get, const char* do
 
 void bind_data(nb::module_& m) {
   nb::class_<Data> c(m, "Data",
-                     "Every workspace of the algorithms, sized once for one model. The algorithms return views of "
-                     "these arrays (read-only, no copy): the next call overwrites them, so .copy() what you keep.");
+                     "Every workspace of the algorithms, sized once for one model. Its arrays (tau, mass_matrix, …) "
+                     "are read-only views of the workspaces (no copy), overwritten by the next call.");
   c.def(nb::init<const Model&>(), "model"_a);
   workspace(c, "tau", [](const Data& d, nb::handle s) { return view(d.tau, s); }, "rnea: τ (nv)");
   workspace(c, "nonlinear", [](const Data& d, nb::handle s) { return view(d.nonlinear, s); },
