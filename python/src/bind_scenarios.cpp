@@ -60,6 +60,8 @@ WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::fu
     out.stance = std::move(recording.stance());
   } else {
     out.states = nb::none();
+    for (size_t c = 0; c < out.result.state_columns.size(); ++c)
+      if (c != 1 && c != 2) out.numeric_columns.push_back(out.result.state_columns[c]);
   }
   return out;
 }
@@ -132,7 +134,7 @@ void bind_run(nb::module_& m) {
       .def_prop_ro("state_columns", [](const WalkRun& r) { return r.result.state_columns; },
                    "the state CSV's columns (docs/cli.md)")
       .def_prop_ro("numeric_columns", [](const WalkRun& r) { return r.numeric_columns; },
-                   "the columns of `states`: state_columns without phase and stance")
+                   "the columns of `states` and `last_state`: state_columns without phase and stance")
       .def_ro("states", &WalkRun::states, "rows × numeric_columns (float64), None unless recorded")
       .def_ro("phase", &WalkRun::phase, "the phase of each state row")
       .def_ro("stance", &WalkRun::stance, "the stance leg of each state row")
