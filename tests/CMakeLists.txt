@@ -74,7 +74,8 @@ if(HEELTOE_PYTHON_MODULE AND HEELTOE_PYTHON AND HEELTOE_BUILD_APPS)
     get_filename_component(name ${test} NAME_WE)
     add_test(NAME python_${name} COMMAND ${HEELTOE_PYTHON} -m pytest -q -p no:cacheprovider ${test}
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python_${name} PROPERTIES LABELS python
+    # A bound on each file (the studies start clusters of worker processes): a hang fails, never stalls CI.
+    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 900
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HEELTOE_CLI=$<TARGET_FILE:heeltoe_cli>")
   endforeach()
   list(LENGTH python_tests python_count)

@@ -26,6 +26,28 @@ std::vector<std::string> state_columns(const Walker& walker) {
   return columns;
 }
 
+namespace {
+
+// The event CSV: a start row, every event, an end row when the run reached its end time.
+void write_event_csv(const WalkScenario& scenario, const WalkRunResult& run) {
+  CsvWriter events(scenario.events_csv, {"t", "from", "to", "condition", "heel_x"});
+  events.number(scenario.start_time).text("start").text(run.phases.front()).text("initial state");
+  events.number(run.start_front_heel_x);
+  events.end_row();
+  for (const WalkEvent& e : run.events) {
+    events.number(e.time).text(e.from).text(e.to).text(e.condition).number(e.heel_x);
+    events.end_row();
+  }
+  if (run.simulation.reason == StopReason::EndTime) {
+    events.number(run.simulation.time).text(run.phases.back()).text("end").text("end time");
+    events.number(run.end_front_heel_x);
+    events.end_row();
+  }
+  events.commit();
+}
+
+}  // namespace
+
 WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
@@ -37,7 +59,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   run.state_columns = state_columns(walker);
 
   // Outputs (temporary files until the run succeeds).
-  std::unique_ptr<CsvWriter> states, events;
+  std::unique_ptr<CsvWriter> states;
   if (options.write_files && !scenario.state_csv.empty())
     states = std::make_unique<CsvWriter>(scenario.state_csv, run.state_columns);
 
@@ -98,24 +120,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     run.state_rows = states->rows();
     states->commit();
   }
-  // The event CSV: a start row, every event, an end row when the run reached its end time.
-  if (run.succeeded && options.write_files && !scenario.events_csv.empty()) {
-    events = std::make_unique<CsvWriter>(scenario.events_csv,
-                                         std::vector<std::string>{"t", "from", "to", "condition", "heel_x"});
-    events->number(scenario.start_time).text("start").text(run.phases.front()).text("initial state");
-    events->number(run.start_front_heel_x);
-    events->end_row();
-    for (const WalkEvent& e : run.events) {
-      events->number(e.time).text(e.from).text(e.to).text(e.condition).number(e.heel_x);
-      events->end_row();
-    }
-    if (reason == StopReason::EndTime) {
-      events->number(run.simulation.time).text(walker.phase()).text("end").text("end time");
-      events->number(run.end_front_heel_x);
-      events->end_row();
-    }
-    events->commit();
-  }
+  if (run.succeeded && options.write_files && !scenario.events_csv.empty()) write_event_csv(scenario, run);
   run.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return run;
 }

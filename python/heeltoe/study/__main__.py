@@ -45,6 +45,7 @@ def study_of(a):
         study = load_study(a.study)
         if a.end is not None:
             study.end = a.end
+        study.set.update(_pairs(a.set, "--set"))   # e.g. --set run.integrator=fixed
         return study
     if not a.scenario:
         raise StudyError("give a study file, or --scenario with --grid, --random or --runs")

@@ -5,6 +5,7 @@ to distributed.scheduler.allowed-failures deaths, then its row records the error
 import contextlib
 import logging
 import os
+import uuid
 
 from .progress import Progress
 from .runner import OUTCOME_COLUMNS, BaseScenario, run_one
@@ -48,14 +49,20 @@ def _failed_row(run_id, parameters, error):
 
 def _on_dask(client, base, pending, runner, table, bar):
     from distributed import as_completed
-    shipped = client.scatter(base, broadcast=True)
+    # Keys unique to this call: a client may run the same study twice, and a key must never name two computations.
+    call = uuid.uuid4().hex[:8]
     futures = {}
     for run_id, parameters, overrides in pending:
-        f = client.submit(runner, shipped, run_id, parameters, overrides, key="heeltoe-run-" + run_id, pure=False)
+        key = "heeltoe-%s-%s" % (run_id, call)
+        f = client.submit(runner, base, run_id, parameters, overrides, key=key, pure=False)
         futures[f] = (run_id, parameters)
     for f in as_completed(futures):
         run_id, parameters = futures[f]
-        row = f.result() if f.status == "finished" else _failed_row(run_id, parameters, f.exception())
+        try:
+            # Waits when the result was lost with its worker after finishing: the scheduler computes it again.
+            row = f.result()
+        except Exception as e:  # the run's workers died too often (KilledWorker), or the task raised
+            row = _failed_row(run_id, parameters, e)
         table.write(row)
         bar.add(row["outcome"] in ("failed", "error"))
         f.release()
