@@ -52,10 +52,10 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   WalkRunResult run;
-  Walker walker(scenario);
+  Walker walker(scenario, options.controller);
   const std::vector<double> x0 = walker.initial_state();
   run.phases.push_back(walker.phase());
-  run.start_front_heel_x = walker.heel_x(1 - walker.rear_leg());
+  run.start_front_heel_x = walker.heel_x(1 - walker.rear_leg(), x0.data());
   run.state_columns = state_columns(walker);
 
   // Outputs (temporary files until the run succeeds).
@@ -109,7 +109,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     run.phases.back() = "turnover";
   }
   run.succeeded = reason == StopReason::EndTime || run.turned_over;
-  run.end_front_heel_x = walker.heel_x(1 - walker.rear_leg());
+  run.end_front_heel_x = walker.heel_x(1 - walker.rear_leg(), run.simulation.state.data());
   std::string rear = "";
   for (const WalkEvent& e : run.events) {
     if (e.heel_strike) ++run.heel_strikes;

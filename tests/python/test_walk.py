@@ -83,8 +83,8 @@ def test_an_unrecorded_run_keeps_its_summary_and_last_state():
 
 
 def test_a_failed_run_reports_its_reason_and_raises_nothing():
-    # Five events within 1 s are Zeno for this run: it stops at the fifth, reported in the result.
-    scenario = ht.load_scenario(repo_path("scenarios", "maeba_walk.scn"),
-                                {"run.zeno_events": 3, "run.zeno_window": 5.0})
+    # A limit of two events in the whole run stops the paper's run at its third: reported in the result.
+    scenario = ht.load_scenario(repo_path("scenarios", "maeba_walk.scn"), {"run.max_events": 2})
     run = ht.run_walk(scenario)
-    assert not run.succeeded and run.stop_reason == "Zeno behaviour", run.message
+    assert not run.succeeded and run.stop_reason == "too many events", run.message
+    assert len(run.events) <= 3
