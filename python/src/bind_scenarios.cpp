@@ -1,4 +1,6 @@
 // Walking scenarios (files, text) and runs: run_walk with the samples kept in memory as NumPy arrays.
+#include <optional>
+
 #include <nanobind/stl/function.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -7,6 +9,7 @@
 #include "bindings.hpp"
 #include "heeltoe/scenarios/walk_run.hpp"
 #include "heeltoe/scenarios/walk_scenario_file.hpp"
+#include "python_controller.hpp"
 #include "walk_recording.hpp"
 
 namespace nb = nanobind;
@@ -24,6 +27,7 @@ struct WalkRun {
   std::vector<std::string> phase, stance;  // per state row
   std::vector<double> last_state;          // the last sample's numeric columns
   double start_time = 0.0;                 // the scenario's start (s): the event table's first row
+  long controller_calls = 0;               // calls of a Python controller (torque and hooks)
 };
 
 // A scenario read from text with the file reader (the same messages); a relative [robot] urdf is taken relative to
@@ -34,8 +38,11 @@ WalkScenario scenario_from_text(const std::string& text, const std::string& sour
   return s;
 }
 
-WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::function<void(std::string)> progress) {
+WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::function<void(std::string)> progress,
+            nb::object controller) {
   WalkRun out;
+  std::optional<PythonController> user;
+  if (!controller.is_none()) user.emplace(controller);
   out.start_time = scenario.start_time;
   WalkRecording recording(record);
   WalkRunOptions options;
@@ -46,9 +53,17 @@ WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::fu
       nb::gil_scoped_acquire gil;
       progress(line);
     };
-  {
+  if (user) options.controller = &*user;
+  try {
     nb::gil_scoped_release release;
     out.result = run_walk(scenario, options);
+  } catch (const Error&) {
+    if (user) user->raise_if_failed();   // what the controller raised, rather than the run's report of it
+    throw;
+  }
+  if (user) {
+    user->raise_if_failed();
+    out.controller_calls = user->calls();
   }
   out.last_state = recording.last_row(out.result.state_columns);
   if (record) {
@@ -138,11 +153,15 @@ void bind_run(nb::module_& m) {
       .def_ro("states", &WalkRun::states, "rows × numeric_columns (float64), None unless recorded")
       .def_ro("phase", &WalkRun::phase, "the phase of each state row")
       .def_ro("stance", &WalkRun::stance, "the stance leg of each state row")
-      .def_ro("last_state", &WalkRun::last_state, "the last sample's numeric columns");
+      .def_ro("last_state", &WalkRun::last_state, "the last sample's numeric columns")
+      .def_ro("controller_calls", &WalkRun::controller_calls, "calls of the Python controller, if one was given");
   m.def("run_walk", &run, "scenario"_a, "record"_a = true, "write_files"_a = false, "progress"_a = nb::none(),
+        "controller"_a = nb::none(),
         "Runs a walking scenario (the GIL is released while it runs). record: keep every sample as `states`; "
-        "write_files: also write the scenario's CSV files. A failed run is reported in the result "
-        "(succeeded = False); a bad scenario or model raises.");
+        "write_files: also write the scenario's CSV files; controller: a callable torque(t, q, v, sensors) -> τ "
+        "(nv), or an object with torque and optionally start and on_event (same arguments), instead of the "
+        "scenario's controller. A failed run is reported in the result (succeeded = False); a bad scenario or "
+        "model, or anything the controller raises, raises.");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ void bind_model(nanobind::module_& m);         // Transform, Model, Data, load_u
 void bind_algorithms(nanobind::module_& m);    // rnea, crba, aba, Jacobians, centre of mass, energies, derivatives
 void bind_kinematics(nanobind::module_& m);    // DH chains, the leg's closed-form and numerical IK
 void bind_contact(nanobind::module_& m);       // ground, contact set, constrained dynamics
-void bind_scenarios(nanobind::module_& m);     // walking scenarios and runs
+void bind_controller(nanobind::module_& m);    // what a controller written in Python senses
+void bind_scenarios(nanobind::module_& m);     // walking scenarios and runs, with a controller in Python
 
 }  // namespace heeltoe::python

@@ -9,5 +9,6 @@ NB_MODULE(_heeltoe, m) {
   heeltoe::python::bind_algorithms(m);
   heeltoe::python::bind_kinematics(m);
   heeltoe::python::bind_contact(m);
+  heeltoe::python::bind_controller(m);
   heeltoe::python::bind_scenarios(m);
 }
