@@ -67,18 +67,17 @@ void write_state_row(CsvWriter& states, const Walker& walker, const WalkSample& 
 }
 
 // The event CSV: a start row, every event, an end row when the run reached its end time.
-void write_event_rows(CsvWriter& events, const WalkScenario& scenario, const Walker& walker, const WalkRunResult& run,
-                      double initial_front_heel_x) {
+void write_event_rows(CsvWriter& events, const WalkScenario& scenario, const WalkRunResult& run) {
   events.number(scenario.start_time).text("start").text(run.phases.front()).text("initial state");
-  events.number(initial_front_heel_x);
+  events.number(run.start_front_heel_x);
   events.end_row();
   for (const WalkEvent& e : run.events) {
     events.number(e.time).text(e.from).text(e.to).text(e.condition).number(e.heel_x);
     events.end_row();
   }
   if (run.simulation.reason == StopReason::EndTime) {
-    events.number(run.simulation.time).text(walker.phase()).text("end").text("end time");
-    events.number(walker.heel_x(1 - walker.rear_leg(), run.simulation.state.data()));
+    events.number(run.simulation.time).text(run.phases.back()).text("end").text("end time");
+    events.number(run.end_front_heel_x);
     events.end_row();
   }
 }
@@ -92,7 +91,8 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
   Walker walker(scenario, options.controller);
   const std::vector<double> x0 = walker.initial_state();
   run.phases.push_back(walker.phase());
-  const double initial_front_heel_x = walker.heel_x(1 - walker.rear_leg(), x0.data());
+  run.start_front_heel_x = walker.heel_x(1 - walker.rear_leg(), x0.data());
+  run.state_columns = state_columns(walker);
 
   // Outputs (temporary files until the run succeeds: then both appear together, else neither).
   const WalkOutputs outputs = open_outputs(scenario, walker, options.write_files);
@@ -139,6 +139,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     run.phases.back() = "turnover";
   }
   run.succeeded = reason == StopReason::EndTime || run.turned_over;
+  run.end_front_heel_x = walker.heel_x(1 - walker.rear_leg(), run.simulation.state.data());
   std::string rear = "";
   for (const WalkEvent& e : run.events) {
     if (e.heel_strike) ++run.heel_strikes;
@@ -146,7 +147,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     rear = e.rear_leg;
   }
   if (run.succeeded && states) run.state_rows = states->rows();
-  if (run.succeeded && events) write_event_rows(*events, scenario, walker, run, initial_front_heel_x);
+  if (run.succeeded && events) write_event_rows(*events, scenario, run);
   // Both files appear together, only when the run succeeded (else the writers remove their temporaries).
   if (run.succeeded) {
     std::vector<CsvWriter*> written;
