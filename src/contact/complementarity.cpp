@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "heeltoe/contact/sole_polygon.hpp"
+
 namespace heeltoe::detail {
 
 namespace {
@@ -53,6 +55,78 @@ double complementarity_violation(const Contact& c, const ContactState& state, co
     if (std::abs(m.slip) <= tol.velocity) below(state.slip_direction * m.slip_rate, tol.acceleration, mass);
   }
   return violation;
+}
+
+double spatial_complementarity_violation(const Contact& c, const ContactState& state, const ContactForce& f,
+                                         const ContactMotion& m, const Matrix3& rotation,
+                                         const std::vector<char>& held, const ComplementarityTolerances& tol,
+                                         double weight, double mass) {
+  double violation = 0.0;
+  auto below = [&](double value, double slack, double scale) {
+    if (value < -slack) violation += -value * scale;
+  };
+  const bool sole = c.kind == ContactKind::Sole;
+  if (!state.active()) {
+    // Released: no point (a sole: no corner not held) goes into the ground.
+    if (!sole) return held.empty() || !held[0] ? into_ground(m.gap, m.normal, m.normal_rate, tol, weight, mass) : 0.0;
+    for (std::size_t k = 0; k < m.corner_gap.size(); ++k)
+      if (!held[k]) violation += into_ground(m.corner_gap[k], m.corner_normal[k], m.corner_normal_rate[k], tol, weight, mass);
+    return violation;
+  }
+  // Normal: the ground pushes; a sole's centre of pressure inside its polygon.
+  below(f.normal, tol.force, 1.0);
+  const SoleWrenchMargins margins = sole ? sole_wrench_margins(c, rotation, f) : SoleWrenchMargins();
+  for (int k = 0; k < margins.edges; ++k) below(margins.edge[k], tol.force, 1.0);
+  if (state.mode == ContactMode::Sticking) {
+    // Sticking: no slip, no spin; the force in the cone, the yaw moment within its bound.
+    if (m.slip_vector.norm() > tol.velocity) violation += m.slip_vector.norm() * weight;
+    if (sole && std::abs(m.spin) > tol.velocity) violation += std::abs(m.spin) * weight;
+    below(f.friction_margin(), tol.force, 1.0);
+    if (sole) below(margins.spin, tol.force, 1.0);
+    return violation;
+  }
+  // Sliding along û: the slip (at rest, its rate) a non-negative multiple of û.
+  const bool moving = m.slip_vector.norm() > tol.velocity;
+  const Vector3 w = moving ? m.slip_vector : m.slip_vector_rate;
+  const double slack = moving ? tol.velocity : tol.acceleration, scale = moving ? weight : mass;
+  below(state.slip.dot(w), slack, scale);
+  const double across = (w - state.slip.dot(w) * state.slip).norm();
+  if (across > slack) violation += across * scale;
+  return violation;
+}
+
+std::vector<char> held_partners(const ContactSet& contacts, int i, const ContactModes& modes) {
+  const Contact& c = contacts[i];
+  if (c.kind != ContactKind::Sole) return {static_cast<char>(c.sole >= 0 && modes[c.sole].active())};
+  if (!c.spatial()) return {static_cast<char>(modes[c.heel_contact].active()), static_cast<char>(modes[c.toe_contact].active())};
+  std::vector<char> held;
+  for (int k : c.corner_contacts) held.push_back(modes[k].active());
+  return held;
+}
+
+bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts,
+                             const std::function<bool(const ContactModes&, std::vector<Vector3>&)>& motion,
+                             int iterations) {
+  std::vector<int> open;
+  for (int i = 0; i < contacts.size(); ++i)
+    if (contacts[i].spatial() && modes[i].mode == ContactMode::Sliding && modes[i].slip == Vector3::Zero())
+      open.push_back(i);
+  if (open.empty()) return true;
+  // û ← w(û)/|w(û)| from the frictionless trial until it settles.
+  std::vector<Vector3> w(contacts.size(), Vector3::Zero());
+  for (int it = 0; it <= iterations; ++it) {
+    if (!motion(modes, w)) return false;
+    double change = 0.0;
+    for (int i : open) {
+      const double size = w[i].norm();
+      if (!(size > 1e-12)) return false;
+      const Vector3 next = w[i] / size;
+      change = std::max(change, (next - modes[i].slip).norm());
+      modes[i].slip = next;
+    }
+    if (it > 0 && change <= 1e-12) return true;
+  }
+  return false;
 }
 
 bool ranks_before(const RankedAssignment& a, const RankedAssignment& b) {

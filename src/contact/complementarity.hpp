@@ -44,6 +44,11 @@ struct ContactMotion {
   double normal = 0.0, normal_rate = 0.0;                                    // ż, z̈ of the point
   double heel_normal = 0.0, heel_normal_rate = 0.0;                          // ż, z̈ of a sole's heel
   double toe_normal = 0.0, toe_normal_rate = 0.0;                            // … and toe
+  // Spatial contacts: the tangential parts (world) of the point's velocity and acceleration, the sole's spin ω·n,
+  // and the gap, normal velocity and its rate of each corner of a spatial sole.
+  Vector3 slip_vector = Vector3::Zero(), slip_vector_rate = Vector3::Zero();
+  double spin = 0.0;
+  std::vector<double> corner_gap, corner_normal, corner_normal_rate;
 };
 
 // How far contact `contact`'s force (impulse) and motion are from the admissible set of its state (0: admissible),
@@ -55,6 +60,33 @@ double complementarity_violation(const Contact& contact, const ContactState& sta
                                  const ContactForce& force, const ContactMotion& motion, bool heel_held,
                                  bool toe_held, const ComplementarityTolerances& tolerances, double weight,
                                  double mass);
+
+// The same for a spatial contact. Active: it pushes (λ_n ≥ 0; a sole: its centre of pressure inside the polygon,
+// sole_wrench_margins); sticking: no slip (|ġ_T| and, a sole, its spin within the velocity slack) and the wrench in
+// the cone and the yaw bound; sliding: the slip (at rest: its rate) a non-negative multiple of û. Released: neither
+// the point nor (a sole) a corner not `held` goes into the ground. `rotation` is the sole frame's world rotation.
+double spatial_complementarity_violation(const Contact& contact, const ContactState& state, const ContactForce& force,
+                                         const ContactMotion& motion, const Matrix3& rotation,
+                                         const std::vector<char>& held, const ComplementarityTolerances& tolerances,
+                                         double weight, double mass);
+
+// The motion of spatial contact `c` from the placements and twists of the last forward kinematics (and its
+// accelerations when `with_rates`: forward_kinematics(q, v, q̈)); at impulse level, the motion after the jump.
+ContactMotion spatial_motion(const Data& data, const Contact& c, const Ground& ground, bool with_rates);
+
+// Which of a contact's ends are held by an active partner in `modes`: for a point, entry 0 (its sole is active);
+// for a sole, one entry per heel/toe (sagittal) or corner (spatial).
+std::vector<char> held_partners(const ContactSet& contacts, int contact, const ContactModes& modes);
+
+// Chooses û for the spatial sliding contacts of `modes` whose slip is zero (the enumeration's open direction), as
+// the fixed point û = w(û)/|w(û)| of Pfeiffer and Glocker's sliding law λ_T = −μ λ_N w/|w| (1996, §5.2), w the
+// contact's tangential motion that `motion` returns for the assignment (the slip acceleration at acceleration level,
+// the slip velocity after the jump at impulse level). The first trial has no friction on them (û = 0). Returns false
+// when a w vanishes or the iteration does not settle to 1e-12 within `iterations` steps (friction that would reverse
+// the motion it opposes: no sliding solution in that assignment).
+bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts,
+                             const std::function<bool(const ContactModes&, std::vector<Vector3>&)>& motion,
+                             int iterations = 100);
 
 // One admissible assignment and its rank.
 struct RankedAssignment {

@@ -54,6 +54,8 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
   row_contact_.assign(capacity, -1);
   row_kind_.assign(capacity, RowKind::Normal);
   row_friction_.assign(capacity, 0.0);
+  row_force_.assign(capacity, Vector3::Zero());
+  row_torque_.assign(capacity, Vector3::Zero());
   factored_q_.setZero(model.nq());
   factored_mass_.setZero(nv, nv);
   minv_force_jacobian_.setZero(nv, capacity);
@@ -73,8 +75,8 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
   // The rows (the one row builder, constraint_rows.hpp), then c = −γ − k_v J q̇ − k_p C(q) (Baumgarte).
   rows_ = detail::assemble_constraint_rows(model_, data, v, true, contacts_, modes, ground,
                                            {jacobian_, force_jacobian_, bias_, position_, row_contact_.data(),
-                                            row_kind_.data(), row_friction_.data(), point_jacobian_,
-                                            frame_jacobian_});
+                                            row_kind_.data(), row_friction_.data(), row_force_.data(),
+                                            row_torque_.data(), point_jacobian_, frame_jacobian_});
   for (int r = 0; r < rows_; ++r)
     rhs_[r] = -bias_[r] - drift.velocity_gain * jacobian_.row(r).dot(v) - drift.position_gain * position_[r];
 }
@@ -144,7 +146,7 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
 
   // Per-contact forces from the multipliers.
   detail::fill_contact_forces(contacts_, modes, m, row_contact_.data(), row_kind_.data(), row_friction_.data(),
-                              multipliers_.data(), forces_, moment_friction_);
+                              row_force_.data(), row_torque_.data(), multipliers_.data(), forces_, moment_friction_);
   return acceleration_;
 }
 

@@ -23,6 +23,10 @@ int assemble_constraint_rows(const Model& model, const Data& data, ConstVectorRe
     if (r + contacts.rows(i, state.mode) > capacity)
       throw SolverError("constraint rows: more than " + std::to_string(capacity) + " active rows (" +
                         contacts.describe(modes) + ")");
+    if (c.spatial()) {
+      r = assemble_spatial_rows(model, data, v, with_bias, c, i, state, ground, out, r);
+      continue;
+    }
     const Transform& body = data.body_placement[c.body];
     const Vector3 p = body.act_point(c.placement.translation);
     const SoleFriction friction = contact_friction(c, body, ground);
@@ -82,12 +86,14 @@ ConstraintRows constraint_rows(const Model& model, const Data& data, const Conta
   rows.contact.assign(m, -1);
   rows.kind.assign(m, RowKind::Normal);
   rows.friction.assign(m, 0.0);
+  rows.force.assign(m, Vector3::Zero());
+  rows.torque.assign(m, Vector3::Zero());
   Matrix3X pj(3, nv);
   Matrix6X fj(6, nv);
   const VectorX no_velocity = VectorX::Zero(nv);
   assemble_constraint_rows(model, data, no_velocity, false, contacts, modes, ground,
                            {rows.jacobian, rows.force_jacobian, rows.bias, rows.position, rows.contact.data(),
-                            rows.kind.data(), rows.friction.data(), pj, fj});
+                            rows.kind.data(), rows.friction.data(), rows.force.data(), rows.torque.data(), pj, fj});
   return rows;
 }
 
@@ -114,15 +120,28 @@ SoleFriction contact_friction(const Contact& c, const Transform& body, const Gro
 }
 
 void fill_contact_forces(const ContactSet& contacts, const ContactModes& modes, int rows, const int* row_contact,
-                         const RowKind* row_kind, const double* row_friction, const double* multipliers,
-                         std::vector<ContactForce>& forces, std::vector<double>& moment_friction) {
-  // Row by row: the multipliers and the coefficients of each contact's friction bound.
+                         const RowKind* row_kind, const double* row_friction, const Vector3* row_force,
+                         const Vector3* row_torque, const double* multipliers, std::vector<ContactForce>& forces,
+                         std::vector<double>& moment_friction) {
+  // Row by row: the multipliers and the coefficients of each contact's friction bound; spatial rows add their
+  // wrench to the contact's.
   for (ContactForce& f : forces) f = ContactForce();
   for (double& b : moment_friction) b = 0.0;
   for (int r = 0; r < rows; ++r) {
     const int i = row_contact[r];
     ContactForce& f = forces[i];
     f.active = true;
+    if (contacts[i].spatial()) {
+      f.force += multipliers[r] * row_force[r];
+      f.torque += multipliers[r] * row_torque[r];
+      if (row_kind[r] == RowKind::Normal) {
+        f.normal = multipliers[r];
+        f.friction = row_friction[r];
+      } else if (row_kind[r] == RowKind::Tangential || row_kind[r] == RowKind::Tangential2) {
+        f.tangential = std::hypot(f.tangential, multipliers[r]);
+      }
+      continue;
+    }
     switch (row_kind[r]) {
       case RowKind::Normal:
         f.normal = multipliers[r];
@@ -133,26 +152,34 @@ void fill_contact_forces(const ContactSet& contacts, const ContactModes& modes, 
         f.moment = multipliers[r];
         moment_friction[i] = row_friction[r];
         break;
+      default: break;
     }
   }
-  // Per contact: the friction bound (Eq. 10–11), and a sole's heel and toe forces (Eq. 19).
+  // Per contact: the friction bound (Eq. 10–11), and a sole's heel and toe forces (Eq. 19); a spatial sliding
+  // contact's |f_t| = K λ_n.
   for (int i = 0; i < contacts.size(); ++i) {
-    if (!forces[i].active) continue;
-    apply_friction_bound(forces[i], modes[i], forces[i].friction, moment_friction[i]);
+    ContactForce& f = forces[i];
+    if (!f.active) continue;
+    if (contacts[i].spatial()) {
+      if (modes[i].mode == ContactMode::Sliding) f.tangential = f.friction * f.normal;
+      continue;
+    }
+    apply_friction_bound(f, modes[i], f.friction, moment_friction[i]);
+    f.force = Vector3(f.tangential, 0.0, f.normal);
+    f.torque = Vector3(0.0, f.moment, 0.0);
     if (contacts[i].kind != ContactKind::Sole) continue;
-    const HeelToeForces split = heel_toe_split(forces[i].normal, forces[i].moment, contacts[i].heel, contacts[i].toe);
-    forces[i].heel = split.heel;
-    forces[i].toe = split.toe;
+    const HeelToeForces split = heel_toe_split(f.normal, f.moment, contacts[i].heel, contacts[i].toe);
+    f.heel = split.heel;
+    f.toe = split.toe;
   }
 }
 
 std::vector<ContactForce> contact_forces(const ContactSet& contacts, const ContactModes& modes,
-                                         const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
-                                         const std::vector<double>& row_friction, const VectorX& multipliers) {
+                                         const ConstraintRows& rows, const VectorX& multipliers) {
   std::vector<ContactForce> forces(contacts.size());
   std::vector<double> moment_friction(contacts.size(), 0.0);
-  fill_contact_forces(contacts, modes, static_cast<int>(row_contact.size()), row_contact.data(), row_kind.data(),
-                      row_friction.data(), multipliers.data(), forces, moment_friction);
+  fill_contact_forces(contacts, modes, rows.size(), rows.contact.data(), rows.kind.data(), rows.friction.data(),
+                      rows.force.data(), rows.torque.data(), multipliers.data(), forces, moment_friction);
   return forces;
 }
 
@@ -168,18 +195,28 @@ Vector3 point_acceleration(const Data& data, int body, const Vector3& point) {
 }
 
 std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::vector<char> candidate, bool sticking,
-                                             bool sliding, const std::vector<double>& anchors) {
-  // Close the mask under sole ↔ (heel, toe).
+                                             bool sliding, const std::vector<ContactState>& sticking_states) {
+  // Close the mask under sole ↔ (heel, toe) and sole ↔ corners (two corners make a sole).
   for (int i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     if (c.kind != ContactKind::Sole) continue;
+    if (c.spatial()) {
+      int corners = 0;
+      for (int k : c.corner_contacts) corners += candidate[k] ? 1 : 0;
+      if (corners >= 2) candidate[i] = 1;
+      if (candidate[i])
+        for (int k : c.corner_contacts) candidate[k] = 1;
+      continue;
+    }
     if (candidate[c.heel_contact] && candidate[c.toe_contact]) candidate[i] = 1;
     if (candidate[i]) candidate[c.heel_contact] = candidate[c.toe_contact] = 1;
   }
   auto states = [&](int i) {
     std::vector<ContactState> out;
-    if (sticking) out.push_back(ContactState::sticking(anchors[i]));
-    if (sliding) {
+    if (sticking) out.push_back(sticking_states[i]);
+    if (sliding && contacts[i].spatial()) {
+      out.push_back(ContactState::sliding_along(Vector3::Zero()));
+    } else if (sliding) {
       out.push_back(ContactState::sliding(+1));
       out.push_back(ContactState::sliding(-1));
     }
@@ -191,7 +228,10 @@ std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::ve
     if (!candidate[i] || grouped[i]) continue;
     const Contact& c = contacts[i];
     CandidateGroup g;
-    if (c.kind == ContactKind::Sole) {
+    if (c.kind == ContactKind::Sole && c.spatial()) {
+      g.members = {i};
+      g.members.insert(g.members.end(), c.corner_contacts.begin(), c.corner_contacts.end());
+    } else if (c.kind == ContactKind::Sole) {
       g.members = {i, c.heel_contact, c.toe_contact};
     } else if (c.sole >= 0 && candidate[c.sole]) {
       continue;   // grouped with its sole
@@ -208,11 +248,22 @@ std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::ve
   return groups;
 }
 
-std::vector<double> contact_positions_x(const ContactSet& contacts, const Data& data) {
-  std::vector<double> x(contacts.size());
-  for (int i = 0; i < contacts.size(); ++i)
-    x[i] = data.body_placement[contacts[i].body].act_point(contacts[i].placement.translation).x();
-  return x;
+std::vector<ContactState> sticking_states(const ContactSet& contacts, const Data& data, const Ground& ground,
+                                          const ContactModes& keep) {
+  std::vector<ContactState> out(contacts.size());
+  for (int i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
+    const Transform& body = data.body_placement[c.body];
+    const Vector3 p = body.act_point(c.placement.translation);
+    if (keep[i].mode == ContactMode::Sticking) {
+      out[i] = c.spatial() ? keep[i] : ContactState::sticking(keep[i].anchor_x);
+    } else if (c.spatial()) {
+      out[i] = ContactState::sticking_at(p, yaw_in_plane(body.rotation * c.placement.rotation, ground.plane_under(p)));
+    } else {
+      out[i] = ContactState::sticking(p.x());
+    }
+  }
+  return out;
 }
 
 }  // namespace heeltoe::detail

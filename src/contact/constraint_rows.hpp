@@ -19,12 +19,14 @@ struct ConstraintRows {
   std::vector<RowKind> kind;        // per row
   std::vector<double> friction;     // per row: its multiplier's coefficient in the friction bound (normal: K or
                                     // a, tangential: 0, sole angle: b; sole_friction)
+  std::vector<Vector3> force, torque;   // per row: world force and moment of a unit multiplier (spatial rows)
   int size() const { return static_cast<int>(contact.size()); }
 };
 
 // Where assemble_constraint_rows writes: per row r (capacity = jacobian.rows()), J_r and Ĵ_r (rows of jacobian and
 // force_jacobian), γ_r = J̇_r q̇ (bias; only when the velocities are given), C_r(q) (position), its contact, kind and
-// friction coefficient. point_jacobian (3 × nv) and frame_jacobian (6 × nv) are scratch.
+// friction coefficient, and (spatial rows) the world force and moment of a unit multiplier. point_jacobian (3 × nv)
+// and frame_jacobian (6 × nv) are scratch.
 struct RowBuffers {
   MatrixX& jacobian;
   MatrixX& force_jacobian;
@@ -33,6 +35,8 @@ struct RowBuffers {
   int* contact;
   RowKind* kind;
   double* friction;
+  Vector3* force;
+  Vector3* torque;
   Matrix3X& point_jacobian;
   Matrix6X& frame_jacobian;
 };
@@ -50,6 +54,11 @@ int assemble_constraint_rows(const Model& model, const Data& data, ConstVectorRe
 ConstraintRows constraint_rows(const Model& model, const Data& data, const ContactSet& contacts,
                                const ContactModes& modes, const Ground& ground);
 
+// The rows of one active spatial contact (contact_set.hpp's spatial table), written from row `r` on; returns the next
+// free row. Called by assemble_constraint_rows, which has checked the capacity.
+int assemble_spatial_rows(const Model& model, const Data& data, ConstVectorRef v, bool with_bias, const Contact& c,
+                          int index, const ContactState& state, const Ground& ground, RowBuffers& out, int r);
+
 // Names of the contacts owning the rows in the support of the left null space of A (m × m), for error messages.
 std::string dependent_contacts(const MatrixX& a, const std::vector<int>& row_contact, const ContactSet& contacts,
                                double tolerance);
@@ -62,13 +71,13 @@ SoleFriction contact_friction(const Contact& contact, const Transform& body, con
 // −s (a λ_n + b n_y)), moment, and the heel/toe split of soles. `forces` and `moment_friction` (scratch) have one
 // entry per contact; no allocation (ConstrainedDynamics::solve uses it on its workspaces).
 void fill_contact_forces(const ContactSet& contacts, const ContactModes& modes, int rows, const int* row_contact,
-                         const RowKind* row_kind, const double* row_friction, const double* multipliers,
-                         std::vector<ContactForce>& forces, std::vector<double>& moment_friction);
+                         const RowKind* row_kind, const double* row_friction, const Vector3* row_force,
+                         const Vector3* row_torque, const double* multipliers, std::vector<ContactForce>& forces,
+                         std::vector<double>& moment_friction);
 
 // The same into a new vector (reset-time users).
 std::vector<ContactForce> contact_forces(const ContactSet& contacts, const ContactModes& modes,
-                                         const std::vector<int>& row_contact, const std::vector<RowKind>& row_kind,
-                                         const std::vector<double>& row_friction, const VectorX& multipliers);
+                                         const ConstraintRows& rows, const VectorX& multipliers);
 
 // Classical world acceleration of a point fixed on `body` at `point`, from the last forward_kinematics(q, v, a).
 Vector3 point_acceleration(const Data& data, int body, const Vector3& point);
@@ -82,13 +91,19 @@ struct CandidateGroup {
   std::vector<int> members;          // the contacts of the group
   std::vector<ModeOption> options;
 };
-// Expands the candidate mask (a candidate sole brings its heel and toe; a candidate heel and toe bring their sole)
-// and lists every group's options: Off, Sticking (if `sticking`), Sliding + and − (if `sliding`). Sticking states
-// carry anchor_x = anchors[i].
+// Expands the candidate mask (a candidate sole brings its heel and toe, or its corners; a candidate heel and toe, or
+// two corners, bring their sole) and lists every group's options: Off, Sticking (if `sticking`: the state
+// `sticking_states[i]`), Sliding + and − (if `sliding`; a spatial contact: one Sliding option whose slip is zero, the
+// direction for the caller to choose, resolve_slip_directions in complementarity.hpp).
 std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::vector<char> candidate, bool sticking,
-                                             bool sliding, const std::vector<double>& anchors);
+                                             bool sliding, const std::vector<ContactState>& sticking_states);
 
-// World x of every contact (point or sole origin) from the placements of the last forward kinematics.
-std::vector<double> contact_positions_x(const ContactSet& contacts, const Data& data);
+// Every contact's Sticking state anchored where it is (world x; spatial: position and yaw in the plane under it) from
+// the placements of the last forward kinematics, or its anchor in `keep` where that one sticks already.
+std::vector<ContactState> sticking_states(const ContactSet& contacts, const Data& data, const Ground& ground,
+                                          const ContactModes& keep);
+
+// The yaw of a rotation's x axis in the tangent basis of a plane (rad; the spatial sole's yaw row).
+double yaw_in_plane(const Matrix3& rotation, const GroundPlane& plane);
 
 }  // namespace heeltoe::detail

@@ -22,6 +22,15 @@ ContactKinematics contact_kinematics(const Model&, const Data& data, const Conta
 
   k.position = body.act_point(contact.placement.translation);
   k.velocity = velocity_at(k.position);
+  if (contact.spatial()) {
+    // Against the plane under the point.
+    const Vector3 n = ground.plane_under(k.position).normal();
+    k.gap = ground.distance(k.position);
+    k.normal_velocity = n.dot(k.velocity);
+    k.tangential_velocity = k.velocity - k.normal_velocity * n;
+    k.slip_velocity = k.tangential_velocity.norm();
+    return k;
+  }
   k.gap = k.position.z() - ground.height(k.position.x());
   k.normal_velocity = k.velocity.z();
   k.slip_velocity = k.velocity.x();

@@ -1,8 +1,10 @@
 // ContactSet: named contacts on model frames, and the rows each mode activates.
 #include "heeltoe/contact/contact_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "heeltoe/contact/sole_polygon.hpp"
 #include "heeltoe/core/error.hpp"
 
 namespace heeltoe {
@@ -25,7 +27,8 @@ int ContactSet::add(Contact c) {
   return size() - 1;
 }
 
-int ContactSet::add_point(const Model& model, const std::string& name, const std::string& frame) {
+int ContactSet::add_point(const Model& model, const std::string& name, const std::string& frame,
+                          ContactSpace space) {
   const int f = model.frame_index(frame);
   Contact c;
   c.name = name;
@@ -33,10 +36,12 @@ int ContactSet::add_point(const Model& model, const std::string& name, const std
   c.frame = f;
   c.body = model.frame(f).body;
   c.placement = model.frame(f).placement;
+  c.space = space;
   return add(std::move(c));
 }
 
-int ContactSet::add_point(const Model& model, const std::string& name, int body, const Vector3& point) {
+int ContactSet::add_point(const Model& model, const std::string& name, int body, const Vector3& point,
+                          ContactSpace space) {
   if (body < 1 || body >= model.nbodies())
     throw ArgumentError("ContactSet::add_point '" + name + "': body index " + std::to_string(body) +
                         " is not a moving body of model '" + model.name() + "'");
@@ -46,7 +51,63 @@ int ContactSet::add_point(const Model& model, const std::string& name, int body,
   c.kind = ContactKind::Point;
   c.body = body;
   c.placement = Transform::from_translation(point);
+  c.space = space;
   return add(std::move(c));
+}
+
+int ContactSet::add_sole_polygon(const Model& model, const std::string& name, const std::string& frame,
+                                 const std::vector<Vector2>& vertices, const std::vector<std::string>& edge_names) {
+  const std::string where = "ContactSet::add_sole_polygon '" + name + "'";
+  const SolePolygonProperties shape = sole_polygon_properties(vertices, where);
+  const int n = static_cast<int>(vertices.size());
+  if (!edge_names.empty() && static_cast<int>(edge_names.size()) != n)
+    throw ArgumentError(where + ": " + std::to_string(edge_names.size()) + " edge names for " + std::to_string(n) +
+                        " edges");
+  const int f = model.frame_index(frame);
+  if (model.frame(f).body == 0) throw ArgumentError(where + ": frame '" + frame + "' is fixed to the world");
+  for (int k = 0; k < n; ++k)
+    if (has(name + ".corner" + std::to_string(k))) throw ArgumentError(where + ": its corner names are taken");
+  Contact s;
+  s.name = name;
+  s.kind = ContactKind::Sole;
+  s.space = ContactSpace::Spatial;
+  s.frame = f;
+  s.body = model.frame(f).body;
+  s.placement = model.frame(f).placement;
+  s.polygon = vertices;
+  for (int k = 0; k < n; ++k) s.edge_names.push_back(edge_names.empty() ? "edge" + std::to_string(k) : edge_names[k]);
+  s.centroid = shape.centroid;
+  s.torsion_radius = shape.torsion_radius;
+  // Heel and toe extents along the sole's x axis (the pitch split of Eq. 19 reads them).
+  s.heel = s.toe = vertices[0].x();
+  for (const Vector2& v : vertices) {
+    s.heel = std::min(s.heel, v.x());
+    s.toe = std::max(s.toe, v.x());
+  }
+  const int sole = add(s);
+  // Its corners as spatial point contacts, linked to the sole.
+  for (int k = 0; k < n; ++k) {
+    Contact c;
+    c.name = name + ".corner" + std::to_string(k);
+    c.kind = ContactKind::Point;
+    c.space = ContactSpace::Spatial;
+    c.frame = f;
+    c.body = s.body;
+    c.placement = Transform::from_translation(s.placement.act_point(Vector3(vertices[k].x(), vertices[k].y(), 0.0)));
+    c.sole = sole;
+    contacts_[sole].corner_contacts.push_back(add(std::move(c)));
+  }
+  return sole;
+}
+
+int ContactSet::add_sole_rectangle(const Model& model, const std::string& name, const std::string& frame,
+                                   double heel, double toe, double right, double left) {
+  if (!(std::isfinite(heel) && std::isfinite(toe) && std::isfinite(right) && std::isfinite(left) && heel < toe &&
+        right < left))
+    throw ArgumentError("ContactSet::add_sole_rectangle '" + name + "': needs finite heel < toe and right < left");
+  return add_sole_polygon(model, name, frame,
+                          {Vector2(heel, right), Vector2(toe, right), Vector2(toe, left), Vector2(heel, left)},
+                          {"right", "toe", "left", "heel"});
 }
 
 int ContactSet::add_sole(const Model& model, const std::string& name, const std::string& frame, double heel,
@@ -99,11 +160,11 @@ bool ContactSet::has(const std::string& name) const {
 }
 
 int ContactSet::rows(int i, ContactMode mode) const {
-  const bool sole = contacts_[i].kind == ContactKind::Sole;
+  const bool sole = contacts_[i].kind == ContactKind::Sole, spatial = contacts_[i].spatial();
   switch (mode) {
     case ContactMode::Off: return 0;
-    case ContactMode::Sliding: return sole ? 2 : 1;
-    case ContactMode::Sticking: return sole ? 3 : 2;
+    case ContactMode::Sliding: return sole ? (spatial ? 3 : 2) : 1;
+    case ContactMode::Sticking: return sole ? (spatial ? 6 : 3) : (spatial ? 3 : 2);
   }
   return 0;
 }
@@ -120,6 +181,14 @@ void ContactSet::check(const ContactModes& modes, const char* function) const {
                         " entries, expected one per contact (" + std::to_string(size()) + ")");
   for (int i = 0; i < size(); ++i) {
     const ContactState& m = modes[i];
+    if (contacts_[i].spatial()) {
+      if (m.mode == ContactMode::Sliding && !(std::abs(m.slip.norm() - 1.0) <= 1e-9 || m.slip == Vector3::Zero()))
+        throw ArgumentError(std::string(function) + ": spatial contact '" + contacts_[i].name +
+                            "' is sliding along a slip direction that is not a unit vector");
+      if (m.mode == ContactMode::Sticking && !(m.anchor.allFinite() && std::isfinite(m.anchor_yaw)))
+        throw ArgumentError(std::string(function) + ": contact '" + contacts_[i].name + "' has a non-finite anchor");
+      continue;
+    }
     if (m.mode == ContactMode::Sliding && m.slip_direction != 1 && m.slip_direction != -1)
       throw ArgumentError(std::string(function) + ": contact '" + contacts_[i].name +
                           "' is sliding with slip_direction " + std::to_string(m.slip_direction) +
@@ -134,7 +203,7 @@ std::string ContactSet::describe(const ContactModes& modes) const {
   for (int i = 0; i < size() && i < static_cast<int>(modes.size()); ++i) {
     if (!modes[i].active()) continue;
     s += (s.empty() ? "" : " ") + contacts_[i].name + ":" + to_string(modes[i].mode);
-    if (modes[i].mode == ContactMode::Sliding) s += modes[i].slip_direction > 0 ? "+" : "-";
+    if (modes[i].mode == ContactMode::Sliding) s += contacts_[i].spatial() ? "~" : modes[i].slip_direction > 0 ? "+" : "-";
   }
   return s.empty() ? "none" : s;
 }

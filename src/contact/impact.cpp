@@ -59,11 +59,8 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   const VectorX v_minus = v;
   const double energy_before = 0.5 * v_minus.dot(mass * v_minus);
   forward_kinematics(model_, data, q);
-  std::vector<double> anchors = detail::contact_positions_x(contacts_, data);
-  for (int i = 0; i < n; ++i)
-    if (before[i].mode == ContactMode::Sticking) anchors[i] = before[i].anchor_x;
-  const std::vector<detail::CandidateGroup> groups =
-      detail::candidate_groups(contacts_, candidate, options.friction, true, anchors);
+  const std::vector<detail::CandidateGroup> groups = detail::candidate_groups(
+      contacts_, candidate, options.friction, true, detail::sticking_states(contacts_, data, ground, before));
 
   // The candidates with their groups' members (a candidate sole brings its heel and toe), and the velocities of
   // every member after the jump, from the twists of forward_kinematics(q, v⁺).
@@ -85,9 +82,8 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   // One assignment: Eq. 23/24 by elimination, (J M⁻¹ Ĵᵀ) Λ = −J v⁻, v⁺ = v⁻ + M⁻¹ Ĵᵀ Λ; then the complementarity
   // conditions at impulse level on every member (forces in N s, motions after the jump) and T(v⁺) ≤ T(v⁻).
   std::vector<Trial> solved;   // per admissible assignment, in the enumeration's order
-  const auto evaluate = [&](detail::RankedAssignment& ranked) {
-    Trial t;
-    t.modes = ranked.modes;
+  // Eq. 23/24 for one assignment into t (false: its rows are singular).
+  const auto solve = [&](Trial& t) {
     forward_kinematics(model_, data, q);
     t.rows = detail::constraint_rows(model_, data, contacts_, t.modes, impact_ground);
     const int m = t.rows.size();
@@ -102,14 +98,41 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
       t.multipliers.resize(0);
       t.v_plus = v_minus;
     }
+    return true;
+  };
+  // The slip after the jump of the open spatial directions (resolve_slip_directions).
+  const auto slip_after = [&](const ContactModes& modes, std::vector<Vector3>& w) {
+    Trial t;
+    t.modes = modes;
+    if (!solve(t)) return false;
+    forward_kinematics(model_, data, q, t.v_plus);
+    for (int i = 0; i < n; ++i)
+      if (members[i] && contacts_[i].spatial()) w[i] = detail::spatial_motion(data, contacts_[i], impact_ground, false).slip_vector;
+    return true;
+  };
+  const auto evaluate = [&](detail::RankedAssignment& ranked) {
+    if (options.friction && !detail::resolve_slip_directions(ranked.modes, contacts_, slip_after)) return false;
+    Trial t;
+    t.modes = ranked.modes;
+    if (!solve(t)) return false;
     t.kinetic_energy = 0.5 * t.v_plus.dot(mass * t.v_plus);
     if (t.kinetic_energy > energy_before + tol.force * std::max(1.0, energy_before)) return false;
-    const std::vector<ContactForce> impulses = detail::contact_forces(contacts_, t.modes, t.rows.contact, t.rows.kind,
-                                                                      t.rows.friction, t.multipliers);
+    const std::vector<ContactForce> impulses = detail::contact_forces(contacts_, t.modes, t.rows, t.multipliers);
     const std::vector<ContactKinematics> k = kinematics_after(t.v_plus);
     for (int i = 0; i < n; ++i) {
       if (!members[i]) continue;
       const Contact& c = contacts_[i];
+      if (c.spatial()) {
+        detail::ContactMotion motion = detail::spatial_motion(data, c, impact_ground, false);
+        if (!options.friction) motion.slip_vector.setZero();
+        const Matrix3 rotation = data.body_placement[c.body].rotation * c.placement.rotation;
+        if (detail::spatial_complementarity_violation(c, t.modes[i], impulses[i], motion, rotation,
+                                                      detail::held_partners(contacts_, i, t.modes), tol, weight,
+                                                      mass_total) > 0.0)
+          return false;
+        if (t.modes[i].mode == ContactMode::Sticking) ++ranked.sticking;
+        continue;
+      }
       detail::ContactMotion motion;   // after the jump; rates zero at impulse level
       motion.slip = options.friction ? k[i].slip_velocity : 0.0;
       motion.normal = k[i].normal_velocity;
@@ -123,7 +146,7 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
         return false;
       if (t.modes[i].mode == ContactMode::Sticking) ++ranked.sticking;
     }
-    t.rows_count = ranked.rows = m;
+    t.rows_count = ranked.rows = t.rows.size();
     ranked.cost = t.kinetic_energy;   // the least kinetic energy after
     ranked.solution = static_cast<int>(solved.size());
     solved.push_back(std::move(t));
@@ -147,6 +170,12 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
     forward_kinematics(model_, data, q, best.v_plus);
     for (int i = 0; i < n; ++i) {
       if (best.modes[i].mode != ContactMode::Sliding) continue;
+      if (contacts_[i].spatial()) {
+        const Vector3 w = detail::spatial_motion(data, contacts_[i], ground, false).slip_vector;
+        best.modes[i].slip = w.norm() > options.tolerance ? Vector3(w.normalized())
+                             : before[i].mode == ContactMode::Sliding ? before[i].slip : Vector3::Zero();
+        continue;
+      }
       const double slip = contact_kinematics(model_, data, contacts_[i], ground).slip_velocity;
       int direction = before[i].mode == ContactMode::Sliding ? before[i].slip_direction : 1;
       if (std::abs(slip) > options.tolerance) direction = slip > 0.0 ? 1 : -1;
@@ -158,8 +187,7 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   v = best.v_plus;
   result_ = ImpactResult();
   result_.modes = best.modes;
-  const std::vector<ContactForce> impulses = detail::contact_forces(contacts_, best.modes, best.rows.contact,
-                                                                    best.rows.kind, best.rows.friction,
+  const std::vector<ContactForce> impulses = detail::contact_forces(contacts_, best.modes, best.rows,
                                                                     best.multipliers);
   result_.impulses.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -169,6 +197,8 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
     p.moment = impulses[i].moment;
     p.heel = impulses[i].heel;
     p.toe = impulses[i].toe;
+    p.force = impulses[i].force;
+    p.torque = impulses[i].torque;
     if ((before[i].active() || candidate[i]) && !best.modes[i].active()) result_.released.push_back(i);
   }
   result_.kinetic_energy_before = energy_before;

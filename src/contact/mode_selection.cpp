@@ -36,10 +36,8 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
     mask[i] = 1;
   }
   forward_kinematics(model, data, q, v);
-  std::vector<double> anchors = detail::contact_positions_x(contacts, data);
-  for (int i = 0; i < n; ++i)
-    if (proposed[i].mode == ContactMode::Sticking) anchors[i] = proposed[i].anchor_x;
-  const std::vector<detail::CandidateGroup> groups = detail::candidate_groups(contacts, mask, true, true, anchors);
+  const std::vector<detail::CandidateGroup> groups =
+      detail::candidate_groups(contacts, mask, true, true, detail::sticking_states(contacts, data, ground, proposed));
   std::vector<char> member(n, 0);
   for (const detail::CandidateGroup& g : groups)
     for (int i : g.members) member[i] = 1;
@@ -55,43 +53,68 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
   tol.gap = options.gap_tolerance;
   const double mass = model.total_mass(), weight = mass * model.gravity().norm();
   VectorX tau = VectorX::Zero(model.nv());
-  // One assignment: its KKT solve, then the complementarity conditions of every member at acceleration level.
-  const auto evaluate = [&](detail::RankedAssignment& trial) {
-    const ContactModes& modes = trial.modes;
-    VectorX ddq;
+  // One KKT solve of an assignment, leaving forward_kinematics(q, v, q̈) in data.
+  const auto solve = [&](const ContactModes& modes) {
     try {
       torque(modes, tau);
-      ddq = solver.solve(data, q, v, tau, modes, ground, options.drift);
+      const VectorX& ddq = solver.solve(data, q, v, tau, modes, ground, options.drift);
+      forward_kinematics(model, data, q, v, ddq);
     } catch (const SolverError&) {
       return false;
     }
+    return true;
+  };
+  // The slip of the open spatial directions: the velocity where it slips, else the acceleration (tangential parts).
+  const auto slip_motion = [&](const ContactModes& modes, std::vector<Vector3>& w) {
+    if (!solve(modes)) return false;
+    for (int i = 0; i < n; ++i) {
+      if (!member[i] || !contacts[i].spatial()) continue;
+      const detail::ContactMotion m = detail::spatial_motion(data, contacts[i], ground, true);
+      w[i] = m.slip_vector.norm() > tol.velocity ? m.slip_vector : m.slip_vector_rate;
+    }
+    return true;
+  };
+  // One assignment: its KKT solve (its open slip directions chosen first), then the complementarity conditions of
+  // every member at acceleration level.
+  const auto evaluate = [&](detail::RankedAssignment& trial) {
+    if (!detail::resolve_slip_directions(trial.modes, contacts, slip_motion)) return false;
+    const ContactModes& modes = trial.modes;
+    if (!solve(modes)) return false;
     trial.rows = solver.rows();
-    forward_kinematics(model, data, q, v, ddq);
     int agreement = 0;
     for (int i = 0; i < n; ++i) {
       if (!member[i]) continue;
       const Contact& c = contacts[i];
-      detail::ContactMotion m;
-      m.gap = k[i].gap;
-      m.heel_gap = k[i].heel_gap;
-      m.toe_gap = k[i].toe_gap;
-      m.slip = k[i].slip_velocity;
-      m.normal = k[i].normal_velocity;
-      m.heel_normal = k[i].heel_normal_velocity;
-      m.toe_normal = k[i].toe_normal_velocity;
-      const Vector3 a = detail::point_acceleration(data, c.body, c.placement.translation);
-      m.slip_rate = a.x();
-      m.normal_rate = a.z();
-      if (c.kind == ContactKind::Sole) {
-        m.heel_normal_rate = detail::point_acceleration(data, c.body, c.heel_point()).z();
-        m.toe_normal_rate = detail::point_acceleration(data, c.body, c.toe_point()).z();
+      if (c.spatial()) {
+        const detail::ContactMotion m = detail::spatial_motion(data, c, ground, true);
+        const Matrix3 rotation = data.body_placement[c.body].rotation * c.placement.rotation;
+        if (detail::spatial_complementarity_violation(c, modes[i], solver.force(i), m, rotation,
+                                                      detail::held_partners(contacts, i, modes), tol, weight,
+                                                      mass) > 0.0)
+          return false;
+      } else {
+        detail::ContactMotion m;
+        m.gap = k[i].gap;
+        m.heel_gap = k[i].heel_gap;
+        m.toe_gap = k[i].toe_gap;
+        m.slip = k[i].slip_velocity;
+        m.normal = k[i].normal_velocity;
+        m.heel_normal = k[i].heel_normal_velocity;
+        m.toe_normal = k[i].toe_normal_velocity;
+        const Vector3 a = detail::point_acceleration(data, c.body, c.placement.translation);
+        m.slip_rate = a.x();
+        m.normal_rate = a.z();
+        if (c.kind == ContactKind::Sole) {
+          m.heel_normal_rate = detail::point_acceleration(data, c.body, c.heel_point()).z();
+          m.toe_normal_rate = detail::point_acceleration(data, c.body, c.toe_point()).z();
+        }
+        const bool heel_held = c.kind == ContactKind::Sole ? modes[c.heel_contact].active()
+                                                           : c.sole >= 0 && modes[c.sole].active();
+        const bool toe_held = c.kind == ContactKind::Sole && modes[c.toe_contact].active();
+        if (detail::complementarity_violation(c, modes[i], solver.force(i), m, heel_held, toe_held, tol, weight,
+                                              mass) > 0.0)
+          return false;
       }
-      const bool heel_held = c.kind == ContactKind::Sole ? modes[c.heel_contact].active()
-                                                         : c.sole >= 0 && modes[c.sole].active();
-      const bool toe_held = c.kind == ContactKind::Sole && modes[c.toe_contact].active();
-      if (detail::complementarity_violation(c, modes[i], solver.force(i), m, heel_held, toe_held, tol, weight,
-                                            mass) > 0.0)
-        return false;
       if (modes[i].mode == ContactMode::Sticking) ++trial.sticking;
       if (modes[i].same_mode(proposed[i])) ++agreement;
     }

@@ -82,12 +82,18 @@ ConstraintResidual project_to_constraints(const Model& model, Data& data, const 
 }
 
 void anchor_sticking_contacts(const Model& model, Data& data, const ContactSet& contacts, ContactModes& modes,
-                              ConstVectorRef q) {
+                              ConstVectorRef q, const Ground& ground) {
   contacts.check(modes, "anchor_sticking_contacts");
   forward_kinematics(model, data, q);
-  for (int i = 0; i < contacts.size(); ++i)
-    if (modes[i].mode == ContactMode::Sticking)
-      modes[i].anchor_x = data.body_placement[contacts[i].body].act_point(contacts[i].placement.translation).x();
+  for (int i = 0; i < contacts.size(); ++i) {
+    if (modes[i].mode != ContactMode::Sticking) continue;
+    const Transform& body = data.body_placement[contacts[i].body];
+    const Vector3 p = body.act_point(contacts[i].placement.translation);
+    modes[i].anchor_x = p.x();
+    if (!contacts[i].spatial()) continue;
+    modes[i].anchor = p;
+    modes[i].anchor_yaw = detail::yaw_in_plane(body.rotation * contacts[i].placement.rotation, ground.plane_under(p));
+  }
 }
 
 }  // namespace heeltoe

@@ -53,6 +53,11 @@ struct ContactForce {
   double toe = 0.0;         // Sole: toe normal force F_F (N), Eq. 19; 0 for points
   double friction = 0.0;    // friction ratio K under the contact at this solve; for a sole whose ends stand on
                             // different grounds, the effective (K_h F_R + K_t F_F) / λ_n (sole_friction)
+  // The whole force and moment of the ground on the contact, world axes, at the point (a sole: its frame origin).
+  // Spatial contacts: `tangential` is |f_t| (N, ≥ 0), `moment`, `heel`, `toe` are 0 (sole_polygon.hpp has the
+  // sole's centre of pressure and its margins).
+  Vector3 force = Vector3::Zero();    // N
+  Vector3 torque = Vector3::Zero();   // N m
   // K λ_n − |λ_t| (N): ≥ 0 while sticking is admissible (the guard for sticking → sliding).
   double friction_margin() const { return friction * normal - (tangential < 0.0 ? -tangential : tangential); }
 };
@@ -81,8 +86,9 @@ SoleFriction sole_friction(double heel_friction, double toe_friction, double hee
 // a λ_n + b n_y (a = K, b = 0 for a point): the effective friction ratio and, when sliding, the friction force.
 void apply_friction_bound(ContactForce& force, const ContactState& state, double a, double b);
 
-// What a constraint row constrains.
-enum class RowKind { Normal, Tangential, Angle };
+// What a constraint row constrains: Normal, Tangential (x; spatial: t₁), Angle (pitch about y); spatial only:
+// Tangential2 (t₂), Roll (about t₁), Pitch (about t₂), Yaw (about n).
+enum class RowKind { Normal, Tangential, Angle, Tangential2, Roll, Pitch, Yaw };
 
 class ConstrainedDynamics {
  public:
@@ -140,6 +146,7 @@ class ConstrainedDynamics {
   std::vector<int> row_contact_;
   std::vector<RowKind> row_kind_;
   std::vector<double> row_friction_;        // per row: its multiplier's coefficient in the friction bound
+  std::vector<Vector3> row_force_, row_torque_;   // per row: the world force and moment of a unit multiplier
   std::vector<double> moment_friction_;     // per contact: b of its bound (scratch of the force computation)
   // Joint-space workspaces.
   MassMatrixFactor mass_factor_;    // M = Lᵀ L with the tree's sparsity (RBDA §6.5)

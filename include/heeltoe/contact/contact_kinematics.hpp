@@ -4,6 +4,10 @@
 // velocities. The pitch of a sole is the world rotation of its frame about +y (rad; > 0 when the toe points down),
 // so the paper's sole angle q_e (toe up positive, seed 001 Eq. 14) is −pitch and its guard "q_e ≤ 0" (forefoot flat)
 // is pitch ≥ 0 — or, for a foot standing on its heel, toe_gap ≤ 0.
+//
+// A spatial contact measures against the plane of the region under it: gap = n·p − d, normal_velocity = n·ṗ,
+// tangential_velocity the tangential part of ṗ and slip_velocity its length (≥ 0: the slip speed); a spatial sole's
+// heel and toe values stay zero (its corners are contacts of their own).
 #pragma once
 
 #include "heeltoe/contact/contact_set.hpp"
@@ -17,7 +21,8 @@ struct ContactKinematics {
   Vector3 velocity = Vector3::Zero();   // its world velocity (m/s)
   double gap = 0.0;                     // position.z − h(position.x) (m)
   double normal_velocity = 0.0;         // velocity.z (m/s): d(gap)/dt on flat ground
-  double slip_velocity = 0.0;           // velocity.x (m/s): the sign sliding friction opposes
+  double slip_velocity = 0.0;           // velocity.x (m/s): the sign sliding friction opposes (spatial: |v_t|)
+  Vector3 tangential_velocity = Vector3::Zero();   // spatial: the velocity's part in the tangent plane (m/s)
   // Sole only (zero for points).
   double pitch = 0.0;                   // world pitch of the sole frame about +y (rad), toe down > 0
   double pitch_rate = 0.0;              // its rate (rad/s)

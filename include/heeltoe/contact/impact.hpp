@@ -38,6 +38,8 @@ struct ContactImpulse {
   double moment = 0.0;      // Sole: about +y at the sole frame origin (N m s)
   double heel = 0.0;        // Sole: heel and toe normal impulses (Eq. 19 split)
   double toe = 0.0;
+  Vector3 force = Vector3::Zero();    // the whole impulse, world axes, at the point or sole origin (N s)
+  Vector3 torque = Vector3::Zero();   // its moment (N m s)
 };
 
 struct ImpactOptions {

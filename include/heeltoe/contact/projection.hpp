@@ -39,8 +39,9 @@ ConstraintResidual project_to_constraints(const Model& model, Data& data, const 
                                           Eigen::Ref<VectorX> v, const ProjectionOptions& options = {});
 
 // Sets anchor_x of every Sticking contact of `modes` to where the contact is at q (forward kinematics run), so that
-// its tangential position residual is zero there. Use when a contact starts sticking.
+// its tangential position residual is zero there; a spatial contact's anchor and (a sole) anchor_yaw in the tangent
+// basis of `ground` too. Use when a contact starts sticking.
 void anchor_sticking_contacts(const Model& model, Data& data, const ContactSet& contacts, ContactModes& modes,
-                              ConstVectorRef q);
+                              ConstVectorRef q, const Ground& ground = Ground());
 
 }  // namespace heeltoe

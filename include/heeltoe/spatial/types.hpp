@@ -6,6 +6,7 @@
 
 namespace heeltoe {
 
+using Vector2 = Eigen::Vector2d;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 using Vector6 = Eigen::Matrix<double, 6, 1>;  // spatial vector, ordered [angular; linear]

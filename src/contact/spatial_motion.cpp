@@ -1,0 +1,38 @@
+// The motion of a spatial contact that the complementarity conditions judge: gap, normal and tangential motion of its
+// point, a sole's spin and its corners.
+#include "complementarity.hpp"
+
+namespace heeltoe::detail {
+
+ContactMotion spatial_motion(const Data& data, const Contact& c, const Ground& ground, bool with_rates) {
+  ContactMotion m;
+  const Transform& body = data.body_placement[c.body];
+  const Vector6 twist = body.act_motion(data.body_velocity[c.body]);   // world, at the world origin
+  const Vector3 w = twist.head<3>(), v0 = twist.tail<3>();
+  const Vector3 p = body.act_point(c.placement.translation);
+  const GroundPlane& plane = ground.plane_under(p);
+  const Vector3 n = plane.normal();
+  // The point (sole: its origin): gap, normal velocity, tangential velocity, and their rates.
+  const Vector3 velocity = v0 + w.cross(p);
+  m.gap = plane.distance(p);
+  m.normal = n.dot(velocity);
+  m.slip_vector = velocity - m.normal * n;
+  if (with_rates) {
+    const Vector3 a = point_acceleration(data, c.body, c.placement.translation);
+    m.normal_rate = n.dot(a);
+    m.slip_vector_rate = a - m.normal_rate * n;
+  }
+  if (c.kind != ContactKind::Sole) return m;
+  // A sole: its spin about n and each corner's gap and normal motion.
+  m.spin = n.dot(w);
+  for (const Vector2& corner : c.polygon) {
+    const Vector3 local = c.placement.act_point(Vector3(corner.x(), corner.y(), 0.0));
+    const Vector3 x = body.act_point(local);
+    m.corner_gap.push_back(ground.distance(x));
+    m.corner_normal.push_back(ground.plane_under(x).normal().dot(v0 + w.cross(x)));
+    m.corner_normal_rate.push_back(with_rates ? ground.plane_under(x).normal().dot(point_acceleration(data, c.body, local)) : 0.0);
+  }
+  return m;
+}
+
+}  // namespace heeltoe::detail
