@@ -3,7 +3,8 @@ include(Catch)
 
 # One executable for the whole suite; ctest sees each TEST_CASE. The oracle check has its own program (below).
 file(GLOB HEELTOE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(REMOVE_ITEM HEELTOE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_pinocchio_oracle.cpp)
+list(REMOVE_ITEM HEELTOE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_pinocchio_oracle.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_contact_oracle.cpp)
 add_executable(heeltoe_tests main.cpp ${HEELTOE_TEST_SOURCES})
 target_link_libraries(heeltoe_tests PRIVATE heeltoe heeltoe_flags Catch2::Catch2)
 target_include_directories(heeltoe_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -57,6 +58,16 @@ if(HEELTOE_PYTHON)
     math(EXPR oracle_count "${oracle_count} + 1")
   endforeach()
   message(STATUS "heeltoe: Pinocchio oracle tests on ${oracle_count} robots (python: ${HEELTOE_PYTHON})")
+  # Spatial contacts: Talos with both feet flat and sticking against constraintDynamics (two 6-D contacts).
+  set(contact_ref ${oracle_out}/talos_contact.txt)
+  set(contact_urdf ${oracle_robots}/talos_data/robots/talos_full_v2.urdf)
+  add_test(NAME oracle_reference_contact_talos
+    COMMAND ${HEELTOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/oracle/pinocchio_contact_reference.py --urdf ${contact_urdf}
+      --feet left_sole_link,right_sole_link --samples ${HEELTOE_ORACLE_SAMPLES} --seed 1 --out ${contact_ref})
+  set_tests_properties(oracle_reference_contact_talos PROPERTIES FIXTURES_SETUP oracle_contact_talos LABELS oracle)
+  add_test(NAME oracle_contact_talos COMMAND heeltoe_contact_oracle_check ${contact_ref} ${contact_urdf})
+  set_tests_properties(oracle_contact_talos PROPERTIES FIXTURES_REQUIRED oracle_contact_talos SKIP_RETURN_CODE 77
+    LABELS oracle)
 else()
   message(STATUS "heeltoe: HEELTOE_PYTHON is empty, so the Pinocchio oracle tests are off "
     "(tools/test.sh turns them on; or pass -DHEELTOE_PYTHON=<python with pin and example-robot-data>)")
@@ -65,6 +76,9 @@ else()
     none fixed)
   set_tests_properties(oracle_pinocchio PROPERTIES SKIP_RETURN_CODE 77 LABELS oracle)
 endif()
+
+add_executable(heeltoe_contact_oracle_check test_contact_oracle.cpp)
+target_link_libraries(heeltoe_contact_oracle_check PRIVATE heeltoe heeltoe_flags)
 
 # Install test: install this build into a fresh prefix and build an outside project against it (tests/consumer).
 set(consumer_flags "")

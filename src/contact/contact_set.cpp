@@ -95,7 +95,8 @@ int ContactSet::add_sole_polygon(const Model& model, const std::string& name, co
     c.body = s.body;
     c.placement = Transform::from_translation(s.placement.act_point(Vector3(vertices[k].x(), vertices[k].y(), 0.0)));
     c.sole = sole;
-    contacts_[sole].corner_contacts.push_back(add(std::move(c)));
+    const int corner = add(std::move(c));   // may move contacts_: index it afterwards
+    contacts_[sole].corner_contacts.push_back(corner);
   }
   return sole;
 }

@@ -1,0 +1,169 @@
+// Spatial contacts (the 3-D rows of contact_set.hpp, their KKT solve and mode choice): a box on an inclined plane
+// of any heading, against the closed form of Coulomb friction; the slip direction turning with the slip.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "heeltoe/heeltoe.hpp"
+#include "heeltoe/contact/constrained_dynamics.hpp"
+#include "heeltoe/contact/mode_selection.hpp"
+#include "heeltoe/contact/sole_polygon.hpp"
+
+using namespace heeltoe;
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+Model floating_box() {
+  Model m = load_urdf(std::string(HEELTOE_MODELS_DIR) + "/box/box.urdf", Base::Floating);
+  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
+  return m;
+}
+
+// The box resting flat on the plane of `ground` with its underside centred at the plane's point under the world
+// origin, turned by `yaw` about the plane's normal: q (nq).
+VectorX resting_box(const Model& model, const Ground& ground, double yaw) {
+  const GroundPlane& plane = ground.plane(0);
+  const Matrix3 rotation = plane.basis * Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+  const Vector3 bottom = plane.offset * plane.normal();     // on the plane
+  VectorX q = model.neutral_configuration();
+  q.head<3>() = bottom + rotation * Vector3(0.0, 0.0, 0.1);   // the box's centre, 0.1 m above its underside
+  q.segment<4>(3) = Quaternion(rotation).coeffs();
+  return q;
+}
+
+// World linear acceleration of the box's centre at rest or in pure translation (ω = 0): R v̇ (v = (ω, v) base frame).
+Vector3 centre_acceleration(const VectorX& q, const VectorX& ddq) {
+  const Quaternion r(q[6], q[3], q[4], q[5]);
+  return r.toRotationMatrix() * ddq.segment<3>(3);
+}
+
+}  // namespace
+
+TEST_CASE("a box on an incline of any heading: sticks when K > tan θ, else slides down the fall line at "
+          "g (sin θ − K cos θ)", "[contact][spatial]") {
+  // Meriam and Kraige, Engineering Mechanics: Dynamics, §3/4: a block on an incline of angle θ, friction ratio K.
+  const double theta = GENERATE(10.0, 25.0, 40.0) * M_PI / 180.0;
+  const double heading = GENERATE(0.0, 0.7, 2.0, -2.6);
+  const double ratio = GENERATE(0.5, 0.9, 1.1, 2.0);   // K / tan θ
+  const double yaw = 0.4 * heading - 0.3;             // the box turned on the plane, not along the fall line
+  const double k = ratio * std::tan(theta);
+  INFO("θ = " << theta << ", heading " << heading << ", K = " << k);
+  const Model model = floating_box();
+  Data data(model);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const Ground ground = Ground::inclined(theta, heading, k);
+  const VectorX q = resting_box(model, ground, yaw), v = VectorX::Zero(model.nv()), tau = v;
+  ConstrainedDynamics solver(model, set);
+  const ModeSelection choice = select_consistent_modes(solver, data, q, v, tau, set.all_off(), {sole}, ground);
+  REQUIRE(choice.found);
+  const ContactState& state = choice.modes[sole];
+  for (int i = 0; i < set.size(); ++i)
+    if (i != sole) CHECK_FALSE(choice.modes[i].active());
+  const VectorX ddq = solver.solve(data, q, v, tau, choice.modes, ground);
+  const ContactForce& f = solver.force(sole);
+  const double mass = model.total_mass(), g = kGravity;
+  // Down the fall line: gravity's tangential part.
+  const Vector3 n = ground.plane(0).normal();
+  const Vector3 fall = (Vector3(0.0, 0.0, -1.0) - Vector3(0.0, 0.0, -1.0).dot(n) * n).normalized();
+  CHECK(std::abs(fall.z() + std::sin(theta)) < 1e-12);
+  CHECK(std::abs(f.normal - mass * g * std::cos(theta)) < 1e-9 * mass * g);
+  if (ratio > 1.0) {
+    CHECK(state.mode == ContactMode::Sticking);
+    CHECK(ddq.cwiseAbs().maxCoeff() < 1e-9);
+    CHECK(std::abs(f.tangential - mass * g * std::sin(theta)) < 1e-9 * mass * g);
+  } else {
+    REQUIRE(state.mode == ContactMode::Sliding);
+    CHECK((state.slip - fall).norm() < 1e-9);
+    const Vector3 expected = g * (std::sin(theta) - k * std::cos(theta)) * fall;
+    CHECK((centre_acceleration(q, ddq) - expected).norm() < 1e-9);
+    CHECK(ddq.head<3>().norm() < 1e-9);   // no rotation: the friction at the centre of pressure has no yaw moment
+    CHECK(std::abs(f.tangential - k * f.normal) < 1e-9 * mass * g);
+    CHECK((f.force - f.force.dot(n) * n + k * f.normal * fall).norm() < 1e-9 * mass * g);
+  }
+  // The wrench inside its admissible set: the centre of pressure inside the sole, margins positive.
+  const Matrix3 rotation = ground.plane(0).basis * Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+  const SoleWrenchMargins margins = sole_wrench_margins(set[sole], rotation, f);
+  CHECK(margins.lift > 0.0);
+  for (int e = 0; e < margins.edges; ++e) CHECK(margins.edge[e] > 0.0);
+  CHECK(margins.slip >= -1e-9);
+}
+
+TEST_CASE("a box sliding across an incline: friction opposes the slip velocity, not the fall line",
+          "[contact][spatial]") {
+  // With slip velocity along h (horizontal, across the fall line): a = g sin θ d − K g cos θ h.
+  const double theta = 0.3, heading = GENERATE(0.0, 1.1, -2.2), k = 0.4;
+  const Model model = floating_box();
+  Data data(model);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const Ground ground = Ground::inclined(theta, heading, k);
+  const VectorX q = resting_box(model, ground, 0.2);
+  const Vector3 n = ground.plane(0).normal();
+  const Vector3 fall = (-Vector3::UnitZ() + n.z() * n).normalized(), across = n.cross(fall);
+  // Base velocity (ω, v) in the base frame for a world velocity of 0.7 m/s along `across`.
+  const Quaternion r(q[6], q[3], q[4], q[5]);
+  VectorX v = VectorX::Zero(model.nv());
+  v.segment<3>(3) = r.toRotationMatrix().transpose() * (0.7 * across);
+  ContactModes modes = set.all_off();
+  modes[sole] = ContactState::sliding_along(across);
+  ConstrainedDynamics solver(model, set);
+  const VectorX ddq = solver.solve(data, q, v, VectorX::Zero(model.nv()), modes, ground);
+  const Vector3 expected = kGravity * std::sin(theta) * fall - k * kGravity * std::cos(theta) * across;
+  CHECK((centre_acceleration(q, ddq) - expected).norm() < 1e-9);
+  // The mode choice at this state keeps sliding along the slip velocity.
+  const ModeSelection choice = select_consistent_modes(solver, data, q, v, VectorX::Zero(model.nv()), set.all_off(),
+                                                       {sole}, ground);
+  REQUIRE(choice.found);
+  CHECK(choice.modes[sole].mode == ContactMode::Sliding);
+  CHECK((choice.modes[sole].slip - across).norm() < 1e-12);
+}
+
+TEST_CASE("a spatial contact's rows: sticking holds the frame, forces balance the equation of motion",
+          "[contact][spatial]") {
+  // On random states of the floating box with a sticking sole or point: J q̈ + γ = 0 (the contact frame's classical
+  // acceleration vanishes), and M q̈ + h = τ + Ĵᵀλ with Ĵᵀλ the frame Jacobian's transpose times the reported wrench.
+  const Model model = floating_box();
+  Data data(model);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const int corner = set[sole].corner_contacts[2];
+  ConstrainedDynamics solver(model, set);
+  const Ground ground = Ground::inclined(0.2, 0.5, 0.8);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    VectorX q = random_configuration(model, rng), v(model.nv()), tau(model.nv());
+    for (int j = 0; j < model.nv(); ++j) v[j] = u(rng), tau[j] = 3.0 * u(rng);
+    const int which = trial % 2 ? sole : corner;
+    ContactModes modes = set.all_off();
+    forward_kinematics(model, data, q);
+    modes[which] = ContactState::sticking_at(Vector3::Zero());
+    const VectorX ddq = solver.solve(data, q, v, tau, modes, ground);
+    // The rows' accelerations vanish.
+    CHECK((solver.row_jacobian() * ddq + solver.row_bias()).cwiseAbs().maxCoeff() < 1e-9);
+    // The wrench reproduces the contact torque: Jᵀ [τ; f] of the world-aligned frame Jacobian at the contact.
+    const ContactForce& f = solver.force(which);
+    Matrix6X jac(6, model.nv());
+    const Contact& c = set[which];
+    if (c.kind == ContactKind::Sole) {
+      frame_jacobian_from_kinematics(model, data, c.frame, ReferenceFrame::World, jac);
+    } else {
+      jac.setZero();
+      Matrix3X pj(3, model.nv());
+      point_jacobian_from_kinematics(model, data, c.body, c.placement.translation, pj);
+      jac.bottomRows<3>() = pj;
+    }
+    Vector6 wrench;
+    wrench << f.torque, f.force;
+    CHECK((jac.transpose() * wrench - solver.contact_torque()).cwiseAbs().maxCoeff() <
+          1e-9 * (1.0 + wrench.cwiseAbs().maxCoeff()));
+    const VectorX residual = rnea(model, data, q, v, ddq) + model.damping().cwiseProduct(v) - tau -
+                             solver.contact_torque();
+    CHECK(residual.cwiseAbs().maxCoeff() < 1e-9 * (1.0 + tau.cwiseAbs().maxCoeff()));
+  }
+}
