@@ -104,16 +104,12 @@ std::vector<char> held_partners(const ContactSet& contacts, int i, const Contact
   return held;
 }
 
-bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts,
-                             const std::function<bool(const ContactModes&, std::vector<Vector3>&)>& motion,
-                             int iterations) {
-  std::vector<int> open;
-  for (int i = 0; i < contacts.size(); ++i)
-    if (contacts[i].spatial() && modes[i].mode == ContactMode::Sliding && modes[i].slip == Vector3::Zero())
-      open.push_back(i);
-  if (open.empty()) return true;
-  // û ← w(û)/|w(û)| from the frictionless trial until it settles.
-  std::vector<Vector3> w(contacts.size(), Vector3::Zero());
+namespace {
+
+// û ← w(û)/|w(û)| from the frictionless trial until it settles (false: a w vanishes, or no settling).
+bool slip_fixed_point(ContactModes& modes, const std::vector<int>& open, const SlipMotion& motion, int iterations) {
+  std::vector<Vector3> w(modes.size(), Vector3::Zero());
+  for (int i : open) modes[i].slip.setZero();
   for (int it = 0; it <= iterations; ++it) {
     if (!motion(modes, w)) return false;
     double change = 0.0;
@@ -127,6 +123,58 @@ bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts,
     if (it > 0 && change <= 1e-12) return true;
   }
   return false;
+}
+
+// One open direction û(φ) = cos φ t₁ + sin φ t₂: the roots of (û × w(û))·n with û·w > 0, bracketed on a grid of 72
+// angles and bisected to 1e-14 rad. The first root found.
+bool slip_angle_search(ContactModes& modes, int i, const Matrix3& basis, const SlipMotion& motion) {
+  std::vector<Vector3> w(modes.size(), Vector3::Zero());
+  const auto residual = [&](double phi, double& along) {
+    modes[i].slip = std::cos(phi) * basis.col(0) + std::sin(phi) * basis.col(1);
+    if (!motion(modes, w)) return std::nan("");
+    along = modes[i].slip.dot(w[i]);
+    return modes[i].slip.cross(w[i]).dot(basis.col(2));
+  };
+  constexpr int kGrid = 72;
+  double along = 0.0, previous_along = 0.0;
+  double previous = residual(0.0, previous_along);
+  for (int k = 1; k <= kGrid; ++k) {
+    double lo = 2.0 * M_PI * (k - 1) / kGrid, hi = 2.0 * M_PI * k / kGrid;
+    const double current = residual(hi, along);
+    const bool bracket = std::isfinite(previous) && std::isfinite(current) && (previous <= 0.0) != (current <= 0.0);
+    if (bracket && (along > 0.0 || previous_along > 0.0)) {
+      double f_lo = previous;
+      for (int it = 0; it < 60 && hi - lo > 1e-14; ++it) {
+        const double mid = 0.5 * (lo + hi), f_mid = residual(mid, along);
+        if (!std::isfinite(f_mid)) return false;
+        if ((f_mid <= 0.0) == (f_lo <= 0.0)) lo = mid, f_lo = f_mid;
+        else hi = mid;
+      }
+      residual(0.5 * (lo + hi), along);
+      if (along > 0.0) return true;
+      residual(hi, along);   // restore the grid's march
+    }
+    previous = current;
+    previous_along = along;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts, const std::vector<Matrix3>& bases,
+                             const SlipMotion& motion, int iterations) {
+  std::vector<int> open;
+  for (int i = 0; i < contacts.size(); ++i)
+    if (contacts[i].spatial() && modes[i].mode == ContactMode::Sliding && modes[i].slip == Vector3::Zero())
+      open.push_back(i);
+  if (open.empty()) return true;
+  // The fixed point first (exact in one step where friction keeps the motion's direction), then, for one open
+  // direction, the search over its angle.
+  const ContactModes start = modes;
+  if (slip_fixed_point(modes, open, motion, iterations)) return true;
+  modes = start;
+  return open.size() == 1 && slip_angle_search(modes, open[0], bases[open[0]], motion);
 }
 
 bool ranks_before(const RankedAssignment& a, const RankedAssignment& b) {

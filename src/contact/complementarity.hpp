@@ -78,15 +78,17 @@ ContactMotion spatial_motion(const Data& data, const Contact& c, const Ground& g
 // for a sole, one entry per heel/toe (sagittal) or corner (spatial).
 std::vector<char> held_partners(const ContactSet& contacts, int contact, const ContactModes& modes);
 
-// Chooses û for the spatial sliding contacts of `modes` whose slip is zero (the enumeration's open direction), as
-// the fixed point û = w(û)/|w(û)| of Pfeiffer and Glocker's sliding law λ_T = −μ λ_N w/|w| (1996, §5.2), w the
-// contact's tangential motion that `motion` returns for the assignment (the slip acceleration at acceleration level,
-// the slip velocity after the jump at impulse level). The first trial has no friction on them (û = 0). Returns false
-// when a w vanishes or the iteration does not settle to 1e-12 within `iterations` steps (friction that would reverse
-// the motion it opposes: no sliding solution in that assignment).
-bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts,
-                             const std::function<bool(const ContactModes&, std::vector<Vector3>&)>& motion,
-                             int iterations = 100);
+// Chooses û for the spatial sliding contacts of `modes` whose slip is zero (the enumeration's open direction) so
+// that Pfeiffer and Glocker's sliding law λ_T = −μ λ_N w/|w| holds (1996, §5.2), w the contact's tangential motion
+// that `motion` returns for the assignment (the slip acceleration at acceleration level, the slip velocity after
+// the jump at impulse level). First the fixed point û = w(û)/|w(û)| from a frictionless trial (û = 0), to 1e-12 within
+// `iterations` steps; where it does not settle and one direction is open, the roots of (û × w(û))·n with û·w > 0
+// over the angle of û in the tangent basis `bases[i]` (columns t₁, t₂, n): 72 brackets, bisection to 1e-14 rad.
+// Returns false when neither finds a direction (no sliding solution in that assignment, or several open directions
+// that the fixed point does not settle).
+using SlipMotion = std::function<bool(const ContactModes&, std::vector<Vector3>&)>;
+bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts, const std::vector<Matrix3>& bases,
+                             const SlipMotion& motion, int iterations = 100);
 
 // One admissible assignment and its rank.
 struct RankedAssignment {

@@ -266,4 +266,11 @@ std::vector<ContactState> sticking_states(const ContactSet& contacts, const Data
   return out;
 }
 
+std::vector<Matrix3> tangent_bases(const ContactSet& contacts, const Data& data, const Ground& ground) {
+  std::vector<Matrix3> out(contacts.size());
+  for (int i = 0; i < contacts.size(); ++i)
+    out[i] = ground.plane_under(data.body_placement[contacts[i].body].act_point(contacts[i].placement.translation)).basis;
+  return out;
+}
+
 }  // namespace heeltoe::detail

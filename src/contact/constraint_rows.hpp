@@ -103,6 +103,9 @@ std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::ve
 std::vector<ContactState> sticking_states(const ContactSet& contacts, const Data& data, const Ground& ground,
                                           const ContactModes& keep);
 
+// The tangent basis (columns t₁, t₂, n) of the ground plane under every contact, from the last forward kinematics.
+std::vector<Matrix3> tangent_bases(const ContactSet& contacts, const Data& data, const Ground& ground);
+
 // The yaw of a rotation's x axis in the tangent basis of a plane (rad; the spatial sole's yaw row).
 double yaw_in_plane(const Matrix3& rotation, const GroundPlane& plane);
 

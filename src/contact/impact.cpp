@@ -61,6 +61,7 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   forward_kinematics(model_, data, q);
   const std::vector<detail::CandidateGroup> groups = detail::candidate_groups(
       contacts_, candidate, options.friction, true, detail::sticking_states(contacts_, data, ground, before));
+  const std::vector<Matrix3> bases = detail::tangent_bases(contacts_, data, ground);
 
   // The candidates with their groups' members (a candidate sole brings its heel and toe), and the velocities of
   // every member after the jump, from the twists of forward_kinematics(q, v⁺).
@@ -111,7 +112,7 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
     return true;
   };
   const auto evaluate = [&](detail::RankedAssignment& ranked) {
-    if (options.friction && !detail::resolve_slip_directions(ranked.modes, contacts_, slip_after)) return false;
+    if (options.friction && !detail::resolve_slip_directions(ranked.modes, contacts_, bases, slip_after)) return false;
     Trial t;
     t.modes = ranked.modes;
     if (!solve(t)) return false;

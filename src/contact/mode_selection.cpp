@@ -41,6 +41,7 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
   std::vector<char> member(n, 0);
   for (const detail::CandidateGroup& g : groups)
     for (int i : g.members) member[i] = 1;
+  const std::vector<Matrix3> bases = detail::tangent_bases(contacts, data, ground);
   // Kinematics at (q, v): gaps and velocities of the members (fixed over the enumeration).
   std::vector<ContactKinematics> k(n);
   for (int i = 0; i < n; ++i)
@@ -77,7 +78,7 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
   // One assignment: its KKT solve (its open slip directions chosen first), then the complementarity conditions of
   // every member at acceleration level.
   const auto evaluate = [&](detail::RankedAssignment& trial) {
-    if (!detail::resolve_slip_directions(trial.modes, contacts, slip_motion)) return false;
+    if (!detail::resolve_slip_directions(trial.modes, contacts, bases, slip_motion)) return false;
     const ContactModes& modes = trial.modes;
     if (!solve(modes)) return false;
     trial.rows = solver.rows();
