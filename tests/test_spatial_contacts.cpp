@@ -10,6 +10,7 @@
 #include "heeltoe/contact/constrained_dynamics.hpp"
 #include "heeltoe/contact/mode_selection.hpp"
 #include "heeltoe/contact/sole_polygon.hpp"
+#include "allocation_counter.hpp"
 
 using namespace heeltoe;
 
@@ -166,4 +167,25 @@ TEST_CASE("a spatial contact's rows: sticking holds the frame, forces balance th
                              solver.contact_torque();
     CHECK(residual.cwiseAbs().maxCoeff() < 1e-9 * (1.0 + tau.cwiseAbs().maxCoeff()));
   }
+}
+
+TEST_CASE("a spatial KKT solve does not allocate", "[contact][spatial][allocations]") {
+  // Sticking and sliding soles and points on an incline, with drift control: the rows go into the solver's workspaces.
+  REQUIRE(test::AllocationCounter::available());
+  const Model model = floating_box();
+  Data data(model);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const Ground ground = Ground::inclined(0.2, 1.0, 0.5);
+  ConstrainedDynamics solver(model, set);
+  const VectorX q = resting_box(model, ground, 0.1), v = VectorX::Constant(model.nv(), 0.1), tau = v;
+  ContactModes sticking = set.all_off(), sliding = set.all_off(), corner = set.all_off();
+  sticking[sole] = ContactState::sticking_at(Vector3::Zero());
+  sliding[sole] = ContactState::sliding_along(ground.plane(0).tangent1());
+  corner[set[sole].corner_contacts[0]] = ContactState::sticking_at(Vector3::Zero());
+  solver.solve(data, q, v, tau, sticking, ground);
+  test::AllocationCounter::start();
+  for (const ContactModes* modes : {&sticking, &sliding, &corner})
+    solver.solve(data, q, v, tau, *modes, ground, DriftControl::critically_damped(5.0));
+  CHECK(test::AllocationCounter::stop() == 0);
 }
