@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "heeltoe/heeltoe.hpp"
+#include "heeltoe/contact/constrained_dynamics.hpp"
 #include "pinocchio_peer.hpp"
 
 namespace {
@@ -139,6 +140,7 @@ double relative_error(const MatrixX& a, const MatrixX& reference) {
 struct State {
   VectorX q, v, a, tau;            // heeltoe's order
   VectorX q_pin, v_pin, a_pin, tau_pin;
+  VectorX tau_damped;              // τ + D v (heeltoe's KKT solve adds D v; Pinocchio has no damping)
 };
 
 // CPU time of this thread (ns): time spent preempted by other processes on a shared machine is not counted.
@@ -189,6 +191,11 @@ struct Case {
   bench::PinocchioPeer peer;
   int frame;
   std::vector<State> states;
+  // Both feet flat and sticking (floating models whose frame names a left foot): the KKT cell.
+  heeltoe::ContactSet feet;
+  std::unique_ptr<heeltoe::ConstrainedDynamics> kkt;
+  heeltoe::ContactModes feet_modes;
+  std::vector<State> rest_states;   // the states with both feet at rest
   Case(const Entry& e, heeltoe::Model m)
       : entry(e), model(std::move(m)), data(model), peer(e.archive, e.frame), frame(model.frame_index(e.frame)) {}
 };
@@ -325,6 +332,45 @@ void add_cells(Case& c, const std::string& name, std::vector<Cell>& cells) {
        [&peer](const State& s) { peer.aba_derivatives(s.q_pin, s.v_pin, s.tau_pin); return peer.ddq_dq()(0, 0); });
 }
 
+// One KKT solve with both feet flat and sticking (two spatial soles, 12 rows) beside Pinocchio's constraintDynamics
+// with two 6-D contacts (mu = 0: exact), on the states with v projected so that both feet are at rest, where both
+// compute the same q̈. Only for a floating model whose frame names a left foot ("left" → "right" names the other).
+// False when the outputs differ beyond `tolerance`.
+bool add_kkt_cell(Case& c, const Layout& layout, const std::string& name, std::vector<Cell>& cells,
+                  double tolerance) {
+  const std::string left = c.entry.frame;
+  const std::size_t at = left.find("left");
+  if (c.entry.base != "floating" || at == std::string::npos) return true;
+  const std::string right = std::string(left).replace(at, 4, "right");
+  for (const std::string& f : {left, right}) c.feet.add_sole_rectangle(c.model, f, f, -0.1, 0.1, -0.065, 0.065);
+  c.kkt = std::make_unique<heeltoe::ConstrainedDynamics>(c.model, c.feet);
+  c.feet_modes = c.feet.all_off();
+  c.feet_modes[c.feet.index(left)] = c.feet_modes[c.feet.index(right)] = heeltoe::ContactState::sticking_at(heeltoe::Vector3::Zero());
+  c.peer.set_contact_frames({left, right});
+  const heeltoe::Ground ground;
+  double err = 0.0;
+  c.rest_states = c.states;
+  for (State& s : c.rest_states) {
+    MatrixX j(12, c.model.nv());
+    j << heeltoe::frame_jacobian(c.model, c.data, s.q, c.model.frame_index(left)),
+        heeltoe::frame_jacobian(c.model, c.data, s.q, c.model.frame_index(right));
+    s.v -= j.transpose() * (j * j.transpose()).ldlt().solve(j * s.v);
+    s.v_pin = layout.v_to_pin_vec(s.v);
+    s.tau_damped = s.tau + c.model.damping().cwiseProduct(s.v);
+    const VectorX mine = c.kkt->solve(c.data, s.q, s.v, s.tau_damped, c.feet_modes, ground);
+    err = std::max(err, relative_error(mine, layout.v_from_pin(c.peer.constraint_dynamics(s.q_pin, s.v_pin, s.tau_pin))));
+  }
+  std::fprintf(stderr, "%s: KKT solve with both feet flat, largest relative difference %.1e\n", c.entry.label.c_str(), err);
+  Cell x;
+  x.model = name;
+  x.algorithm = "KKT solve, both feet flat (2 × 6 rows; Pinocchio constraintDynamics, 2 × CONTACT_6D)";
+  x.states = &c.rest_states;
+  x.heeltoe = [&c, ground](const State& s) { return c.kkt->solve(c.data, s.q, s.v, s.tau_damped, c.feet_modes, ground)[0]; };
+  x.pinocchio = [&c](const State& s) { return c.peer.constraint_dynamics(s.q_pin, s.v_pin, s.tau_pin)[0]; };
+  cells.push_back(std::move(x));
+  return err <= tolerance;
+}
+
 // The same random states for both, drawn in heeltoe's coordinates.
 void draw_states(Case& c, const Layout& layout, int count) {
   std::mt19937 rng(2024);
@@ -393,6 +439,10 @@ int main(int argc, char** argv) try {
       continue;
     }
     add_cells(c, e.label + " (" + std::to_string(c.model.nv()) + ")", cells);
+    if (!add_kkt_cell(c, layout, e.label + " (" + std::to_string(c.model.nv()) + ")", cells, opt.tolerance)) {
+      std::cerr << e.label << ": heeltoe's and Pinocchio's contact dynamics disagree beyond " << opt.tolerance << "\n";
+      return 1;
+    }
   }
   if (!opt.profile.empty()) return 0;
 

@@ -6,6 +6,7 @@
 
 #include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
+#include <pinocchio/algorithm/constrained-dynamics.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
@@ -22,6 +23,9 @@ struct PinocchioPeer::Impl {
   std::unique_ptr<pinocchio::Data> data;
   pinocchio::FrameIndex frame = 0;
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian;
+  std::vector<pinocchio::RigidConstraintModel, Eigen::aligned_allocator<pinocchio::RigidConstraintModel>> contacts;
+  std::vector<pinocchio::RigidConstraintData, Eigen::aligned_allocator<pinocchio::RigidConstraintData>> contact_data;
+  pinocchio::ProximalSettings exact{1e-12, 0.0, 1};
 };
 
 PinocchioPeer::PinocchioPeer(const std::string& archive, const std::string& frame) : impl_(new Impl) {
@@ -97,6 +101,24 @@ const Eigen::Matrix<double, 6, Eigen::Dynamic>& PinocchioPeer::frame_jacobian_al
   pinocchio::getFrameJacobian(impl_->model, *impl_->data, impl_->frame, pinocchio::LOCAL_WORLD_ALIGNED,
                               impl_->jacobian);
   return impl_->jacobian;
+}
+
+void PinocchioPeer::set_contact_frames(const std::vector<std::string>& frames) {
+  impl_->contacts.clear();
+  impl_->contact_data.clear();
+  for (const std::string& name : frames) {
+    if (!impl_->model.existFrame(name)) throw std::runtime_error("no frame named " + name);
+    const pinocchio::Frame& f = impl_->model.frames[impl_->model.getFrameId(name)];
+    impl_->contacts.emplace_back(pinocchio::CONTACT_6D, impl_->model, f.parentJoint, f.placement, pinocchio::LOCAL);
+    impl_->contact_data.emplace_back(impl_->contacts.back());
+  }
+  pinocchio::initConstraintDynamics(impl_->model, *impl_->data, impl_->contacts, impl_->contact_data);
+}
+
+const Eigen::VectorXd& PinocchioPeer::constraint_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                                          const Eigen::VectorXd& tau) {
+  return pinocchio::constraintDynamics(impl_->model, *impl_->data, q, v, tau, impl_->contacts, impl_->contact_data,
+                                       impl_->exact);
 }
 
 }  // namespace bench

@@ -62,6 +62,12 @@ class PinocchioPeer {
   // pinocchio::computeJointJacobians(q) then getFrameJacobian(frame, LOCAL_WORLD_ALIGNED): placements of every
   // joint and all nv joint columns in world coordinates, then the frame's 6 × nv Jacobian.
   const Eigen::Matrix<double, 6, Eigen::Dynamic>& frame_jacobian_all_joints(const Eigen::VectorXd& q);
+  // One RigidConstraintModel CONTACT_6D (LOCAL) per frame, then initConstraintDynamics.
+  void set_contact_frames(const std::vector<std::string>& frames);
+  // pinocchio::constraintDynamics(q, v, τ) with those contacts and exact proximal settings (mu = 0, one iteration):
+  // q̈ (nv).
+  const Eigen::VectorXd& constraint_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                             const Eigen::VectorXd& tau);
 
  private:
   struct Impl;

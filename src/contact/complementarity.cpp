@@ -65,7 +65,7 @@ double spatial_complementarity_violation(const Contact& c, const ContactState& s
   auto below = [&](double value, double slack, double scale) {
     if (value < -slack) violation += -value * scale;
   };
-  const bool sole = c.kind == ContactKind::Sole;
+  const bool sole = c.kind != ContactKind::Point;   // a sole or a line: margins, spin, ends
   if (!state.active()) {
     // Released: no point (a sole: no corner not held) goes into the ground.
     if (!sole) return held.empty() || !held[0] ? into_ground(m.gap, m.normal, m.normal_rate, tol, weight, mass) : 0.0;
@@ -97,10 +97,30 @@ double spatial_complementarity_violation(const Contact& c, const ContactState& s
 
 std::vector<char> held_partners(const ContactSet& contacts, int i, const ContactModes& modes) {
   const Contact& c = contacts[i];
-  if (c.kind != ContactKind::Sole) return {static_cast<char>(c.sole >= 0 && modes[c.sole].active())};
+  // Whether corner k of a spatial sole rests on an active partner: itself, or an edge that ends at it.
+  auto corner_held = [&](const Contact& sole, int k) {
+    if (modes[k].active()) return true;
+    for (int e : sole.edge_contacts)
+      if (modes[e].active() && (contacts[e].corner_contacts[0] == k || contacts[e].corner_contacts[1] == k)) return true;
+    return false;
+  };
+  if (c.kind == ContactKind::Line) {
+    const bool sole = modes[c.sole].active();
+    return {static_cast<char>(sole || modes[c.corner_contacts[0]].active()),
+            static_cast<char>(sole || modes[c.corner_contacts[1]].active())};
+  }
+  if (c.kind == ContactKind::Point) {
+    if (c.sole < 0) return {0};
+    const Contact& sole = contacts[c.sole];
+    if (modes[c.sole].active()) return {1};
+    if (!c.spatial()) return {0};
+    for (int e : sole.edge_contacts)
+      if (modes[e].active() && (contacts[e].corner_contacts[0] == i || contacts[e].corner_contacts[1] == i)) return {1};
+    return {0};
+  }
   if (!c.spatial()) return {static_cast<char>(modes[c.heel_contact].active()), static_cast<char>(modes[c.toe_contact].active())};
   std::vector<char> held;
-  for (int k : c.corner_contacts) held.push_back(modes[k].active());
+  for (int k : c.corner_contacts) held.push_back(corner_held(c, k));
   return held;
 }
 

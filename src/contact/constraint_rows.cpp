@@ -196,16 +196,19 @@ Vector3 point_acceleration(const Data& data, int body, const Vector3& point) {
 
 std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::vector<char> candidate, bool sticking,
                                              bool sliding, const std::vector<ContactState>& sticking_states) {
-  // Close the mask under sole ↔ (heel, toe) and sole ↔ corners (two corners make a sole).
+  // Close the mask under sole ↔ (heel, toe) and sole ↔ corners and edges (two corners, or an edge, make a sole).
   for (int i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     if (c.kind != ContactKind::Sole) continue;
     if (c.spatial()) {
       int corners = 0;
       for (int k : c.corner_contacts) corners += candidate[k] ? 1 : 0;
+      for (int k : c.edge_contacts) corners += candidate[k] ? 2 : 0;
       if (corners >= 2) candidate[i] = 1;
-      if (candidate[i])
+      if (candidate[i]) {
         for (int k : c.corner_contacts) candidate[k] = 1;
+        for (int k : c.edge_contacts) candidate[k] = 1;
+      }
       continue;
     }
     if (candidate[c.heel_contact] && candidate[c.toe_contact]) candidate[i] = 1;
@@ -231,6 +234,7 @@ std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::ve
     if (c.kind == ContactKind::Sole && c.spatial()) {
       g.members = {i};
       g.members.insert(g.members.end(), c.corner_contacts.begin(), c.corner_contacts.end());
+      g.members.insert(g.members.end(), c.edge_contacts.begin(), c.edge_contacts.end());
     } else if (c.kind == ContactKind::Sole) {
       g.members = {i, c.heel_contact, c.toe_contact};
     } else if (c.sole >= 0 && candidate[c.sole]) {

@@ -9,7 +9,9 @@
 
 namespace heeltoe {
 
-const char* to_string(ContactKind kind) { return kind == ContactKind::Sole ? "sole" : "point"; }
+const char* to_string(ContactKind kind) {
+  return kind == ContactKind::Sole ? "sole" : kind == ContactKind::Line ? "line" : "point";
+}
 
 const char* to_string(ContactMode mode) {
   switch (mode) {
@@ -75,7 +77,10 @@ int ContactSet::add_sole_polygon(const Model& model, const std::string& name, co
   s.body = model.frame(f).body;
   s.placement = model.frame(f).placement;
   s.polygon = vertices;
-  for (int k = 0; k < n; ++k) s.edge_names.push_back(edge_names.empty() ? "edge" + std::to_string(k) : edge_names[k]);
+  for (int k = 0; k < n; ++k) {
+    s.edge_names.push_back(edge_names.empty() ? "edge" + std::to_string(k) : edge_names[k]);
+    if (has(name + "." + s.edge_names[k])) throw ArgumentError(where + ": its edge name '" + s.edge_names[k] + "' is taken");
+  }
   s.centroid = shape.centroid;
   s.torsion_radius = shape.torsion_radius;
   // Heel and toe extents along the sole's x axis (the pitch split of Eq. 19 reads them).
@@ -97,6 +102,28 @@ int ContactSet::add_sole_polygon(const Model& model, const std::string& name, co
     c.sole = sole;
     const int corner = add(std::move(c));   // may move contacts_: index it afterwards
     contacts_[sole].corner_contacts.push_back(corner);
+  }
+  // Its edges as line contacts: a frame at the midpoint, x along the edge, z the sole's; ρ = L/4 (uniform pressure).
+  for (int k = 0; k < n; ++k) {
+    const Vector2 a = vertices[k], b = vertices[(k + 1) % n];
+    const Vector2 e = (b - a).normalized();
+    Matrix3 axes;
+    axes << e.x(), -e.y(), 0.0, e.y(), e.x(), 0.0, 0.0, 0.0, 1.0;
+    Contact l;
+    l.name = name + "." + s.edge_names[k];
+    l.kind = ContactKind::Line;
+    l.space = ContactSpace::Spatial;
+    l.frame = f;
+    l.body = s.body;
+    const Vector2 mid = 0.5 * (a + b);
+    l.placement = s.placement * Transform(axes, Vector3(mid.x(), mid.y(), 0.0));
+    l.toe = 0.5 * (b - a).norm();
+    l.heel = -l.toe;
+    l.torsion_radius = 0.5 * l.toe;
+    l.sole = sole;
+    l.corner_contacts = {contacts_[sole].corner_contacts[k], contacts_[sole].corner_contacts[(k + 1) % n]};
+    const int line = add(std::move(l));
+    contacts_[sole].edge_contacts.push_back(line);
   }
   return sole;
 }
@@ -162,6 +189,7 @@ bool ContactSet::has(const std::string& name) const {
 
 int ContactSet::rows(int i, ContactMode mode) const {
   const bool sole = contacts_[i].kind == ContactKind::Sole, spatial = contacts_[i].spatial();
+  if (contacts_[i].kind == ContactKind::Line) return mode == ContactMode::Off ? 0 : mode == ContactMode::Sliding ? 2 : 5;
   switch (mode) {
     case ContactMode::Off: return 0;
     case ContactMode::Sliding: return sole ? (spatial ? 3 : 2) : 1;

@@ -11,6 +11,7 @@
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/algorithms/mass_matrix.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
+#include "heeltoe/contact/sole_polygon.hpp"
 #include "heeltoe/core/error.hpp"
 
 namespace heeltoe {
@@ -126,7 +127,7 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
       if (c.spatial()) {
         detail::ContactMotion motion = detail::spatial_motion(data, c, impact_ground, false);
         if (!options.friction) motion.slip_vector.setZero();
-        const Matrix3 rotation = data.body_placement[c.body].rotation * c.placement.rotation;
+        const Matrix3 rotation = contact_frame_rotation(c, data.body_placement[c.body], impact_ground);
         if (detail::spatial_complementarity_violation(c, t.modes[i], impulses[i], motion, rotation,
                                                       detail::held_partners(contacts_, i, t.modes), tol, weight,
                                                       mass_total) > 0.0)

@@ -7,6 +7,7 @@
 #include "constraint_rows.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
+#include "heeltoe/contact/sole_polygon.hpp"
 #include "heeltoe/core/error.hpp"
 
 namespace heeltoe {
@@ -88,7 +89,7 @@ ModeSelection select_consistent_modes_with_torque(ConstrainedDynamics& solver, D
       const Contact& c = contacts[i];
       if (c.spatial()) {
         const detail::ContactMotion m = detail::spatial_motion(data, c, ground, true);
-        const Matrix3 rotation = data.body_placement[c.body].rotation * c.placement.rotation;
+        const Matrix3 rotation = contact_frame_rotation(c, data.body_placement[c.body], ground);
         if (detail::spatial_complementarity_violation(c, modes[i], solver.force(i), m, rotation,
                                                       detail::held_partners(contacts, i, modes), tol, weight,
                                                       mass) > 0.0)

@@ -69,8 +69,13 @@ SoleWrenchMargins sole_wrench_margins(const Contact& sole, const Matrix3& rotati
   // f_n p from the moment of the pressure about the sole origin: τ_in-plane = f_n (−p_x y_s + p_y x_s).
   const Vector2 fn_p(-f.torque.dot(ys), f.torque.dot(xs));
   m.lift = fn;
-  m.edges = static_cast<int>(sole.polygon.size());
-  for (int k = 0; k < m.edges; ++k) {
+  m.edges = sole.kind == ContactKind::Line ? 2 : static_cast<int>(sole.polygon.size());
+  if (sole.kind == ContactKind::Line) {
+    // A line's two ends: the centre of pressure between heel and toe along x_s.
+    m.edge[0] = fn_p.x() - sole.heel * fn;
+    m.edge[1] = sole.toe * fn - fn_p.x();
+  }
+  for (int k = 0; k < m.edges && sole.kind != ContactKind::Line; ++k) {
     const Vector2 &a = sole.polygon[k], &b = sole.polygon[(k + 1) % m.edges];
     const Vector2 inward = Vector2(-(b - a).y(), (b - a).x()).normalized();   // left of a → b
     m.edge[k] = inward.dot(fn_p) - inward.dot(a) * fn;
@@ -87,6 +92,16 @@ SoleWrenchMargins sole_wrench_margins(const Contact& sole, const Matrix3& rotati
     m.spin = f.friction * sole.torsion_radius * fn;
   }
   return m;
+}
+
+Matrix3 contact_frame_rotation(const Contact& c, const Transform& body, const Ground& ground) {
+  const Matrix3 rotation = body.rotation * c.placement.rotation;
+  if (c.kind != ContactKind::Line) return rotation;
+  const Vector3 n = ground.plane_under(body.act_point(c.placement.translation)).normal();
+  const Vector3 e = (rotation.col(0) - n.dot(rotation.col(0)) * n).normalized();
+  Matrix3 out;
+  out << e, n.cross(e), n;
+  return out;
 }
 
 }  // namespace heeltoe

@@ -22,10 +22,11 @@ ContactMotion spatial_motion(const Data& data, const Contact& c, const Ground& g
     m.normal_rate = n.dot(a);
     m.slip_vector_rate = a - m.normal_rate * n;
   }
-  if (c.kind != ContactKind::Sole) return m;
-  // A sole: its spin about n and each corner's gap and normal motion.
+  if (c.kind == ContactKind::Point) return m;
+  // A sole: its spin about n and each corner's gap and normal motion (a line: its two ends).
   m.spin = n.dot(w);
-  for (const Vector2& corner : c.polygon) {
+  const std::vector<Vector2> ends{Vector2(c.heel, 0.0), Vector2(c.toe, 0.0)};
+  for (const Vector2& corner : c.kind == ContactKind::Line ? ends : c.polygon) {
     const Vector3 local = c.placement.act_point(Vector3(corner.x(), corner.y(), 0.0));
     const Vector3 x = body.act_point(local);
     m.corner_gap.push_back(ground.distance(x));

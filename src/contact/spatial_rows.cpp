@@ -19,7 +19,8 @@ int assemble_spatial_rows(const Model& model, const Data& data, ConstVectorRef v
   const GroundPlane& plane = ground.plane_under(p);
   const Vector3 n = plane.normal(), t1 = plane.tangent1(), t2 = plane.tangent2();
   const double friction = ground.friction(p.x());
-  const bool sole = c.kind == ContactKind::Sole, sticking = state.mode == ContactMode::Sticking;
+  const bool sole = c.kind == ContactKind::Sole, line = c.kind == ContactKind::Line;
+  const bool turns = sole || line, sticking = state.mode == ContactMode::Sticking;
   const Vector3 u = sticking ? Vector3::Zero() : state.slip;
   if (!sticking && !(std::abs(n.dot(u)) <= 1e-9))
     throw ArgumentError("constraint rows: spatial contact '" + c.name +
@@ -30,6 +31,14 @@ int assemble_spatial_rows(const Model& model, const Data& data, ConstVectorRef v
     frame_jacobian_from_kinematics(model, data, c.frame, ReferenceFrame::World, out.frame_jacobian);
     out.point_jacobian = out.frame_jacobian.bottomRows<3>();
     if (with_bias) bias = frame_bias_acceleration(model, data, v, c.frame);
+  } else if (line) {
+    // A line: its body's angular rows (from its sole's frame), the linear rows at the edge's midpoint.
+    frame_jacobian_from_kinematics(model, data, c.frame, ReferenceFrame::World, out.frame_jacobian);
+    point_jacobian_from_kinematics(model, data, c.body, c.placement.translation, out.point_jacobian);
+    if (with_bias) {
+      bias.head<3>() = frame_bias_acceleration(model, data, v, c.frame).head<3>();
+      bias.tail<3>() = point_bias_acceleration(model, data, v, c.body, c.placement.translation);
+    }
   } else {
     point_jacobian_from_kinematics(model, data, c.body, c.placement.translation, out.point_jacobian);
     if (with_bias) bias.tail<3>() = point_bias_acceleration(model, data, v, c.body, c.placement.translation);
@@ -39,9 +48,9 @@ int assemble_spatial_rows(const Model& model, const Data& data, ConstVectorRef v
   auto row = [&](RowKind kind, const Vector3& linear, const Vector3& angular, double position, double coefficient,
                  const Vector3& force, const Vector3& torque) {
     out.jacobian.row(r).noalias() = linear.transpose() * out.point_jacobian;
-    if (sole) out.jacobian.row(r).noalias() += angular.transpose() * out.frame_jacobian.topRows<3>();
+    if (turns) out.jacobian.row(r).noalias() += angular.transpose() * out.frame_jacobian.topRows<3>();
     out.force_jacobian.row(r).noalias() = force.transpose() * out.point_jacobian;
-    if (sole) out.force_jacobian.row(r).noalias() += torque.transpose() * out.frame_jacobian.topRows<3>();
+    if (turns) out.force_jacobian.row(r).noalias() += torque.transpose() * out.frame_jacobian.topRows<3>();
     out.bias[r] = linear.dot(bias.tail<3>()) + angular.dot(bias.head<3>());
     out.position[r] = position;
     out.contact[r] = index;
@@ -61,11 +70,17 @@ int assemble_spatial_rows(const Model& model, const Data& data, ConstVectorRef v
     row(RowKind::Roll, zero, t1, t1.dot(tilt), 0.0, zero, t1 + friction * u.dot(t1) * n);
     row(RowKind::Pitch, zero, t2, t2.dot(tilt), 0.0, zero, t2 + friction * u.dot(t2) * n);
   }
+  // Line (a foot on one edge, direction e in the plane): the rotation about b = n × e that would lift one end,
+  // C = −n·e; friction at the centre of pressure s e has the yaw moment K m ((e × û)·n), m the b-row's multiplier.
+  if (line) {
+    const Vector3 edge = (rotation.col(0) - n.dot(rotation.col(0)) * n).normalized(), b = n.cross(edge);
+    row(RowKind::Pitch, zero, b, -n.dot(rotation.col(0)), 0.0, zero, b + friction * edge.cross(u).dot(n) * n);
+  }
   if (!sticking) return r;
   // Sticking: both tangents held at the anchor, and a sole's yaw at its anchor yaw.
   row(RowKind::Tangential, t1, zero, t1.dot(p - state.anchor), 0.0, t1, zero);
   row(RowKind::Tangential2, t2, zero, t2.dot(p - state.anchor), 0.0, t2, zero);
-  if (sole) {
+  if (turns) {
     const double yaw = std::remainder(yaw_in_plane(rotation, plane) - state.anchor_yaw, 2.0 * M_PI);
     row(RowKind::Yaw, zero, n, yaw, 0.0, zero, n);
   }

@@ -29,7 +29,10 @@
 // (û = ContactState::slip, a unit vector of the tangent plane: the slip direction.) The sagittal rows above are the
 // planar special case of the same rows: tangent x only, rotation about y only. A spatial sole is one frame constraint
 // (never its corners as point rows); add_sole_polygon also adds its corners as spatial point contacts
-// ("<sole>.corner<k>"), the alternatives when the foot tips onto a corner.
+// ("<sole>.corner<k>") and its edges as line contacts ("<sole>.<edge name>"), the alternatives when the foot tips
+// onto a corner or an edge. A line (spatial only) is a frame at the edge's midpoint, x along the edge, from heel to
+// toe (−L/2, L/2): rows normal and the rotation about n × e that would lift one end (sliding), plus t₁, t₂ and yaw
+// (sticking); it may roll about the edge.
 #pragma once
 
 #include <string>
@@ -39,7 +42,7 @@
 
 namespace heeltoe {
 
-enum class ContactKind { Point, Sole };
+enum class ContactKind { Point, Sole, Line };
 enum class ContactMode { Off, Sliding, Sticking };
 enum class ContactSpace { Sagittal, Spatial };
 
@@ -65,7 +68,8 @@ struct Contact {
   // ρ (m): the mean distance from the centroid over the area, so that the yaw-moment bound is K ρ f_n (sole_polygon.hpp).
   std::vector<Vector2> polygon;
   std::vector<std::string> edge_names;
-  std::vector<int> corner_contacts;
+  std::vector<int> corner_contacts;   // Sole: its corners; Line: the corners at its two ends
+  std::vector<int> edge_contacts;     // Sole: its edges (line contacts)
   Vector2 centroid = Vector2::Zero();
   double torsion_radius = 0.0;
   bool spatial() const { return space == ContactSpace::Spatial; }
@@ -147,7 +151,7 @@ class ContactSet {
   bool has(const std::string& name) const;
 
   // Constraint rows of contact i in a mode (Point: Sticking 2, Sliding 1; Sole: Sticking 3, Sliding 2; Off 0;
-  // spatial Point: Sticking 3, Sliding 1; spatial Sole: Sticking 6, Sliding 3).
+  // spatial Point: Sticking 3, Sliding 1; spatial Sole: Sticking 6, Sliding 3; Line: Sticking 5, Sliding 2).
   int rows(int i, ContactMode mode) const;
   // Rows when every contact sticks: the capacity the solvers allocate at construction.
   int max_rows() const;

@@ -56,7 +56,14 @@ struct SoleWrenchMargins {
 };
 
 // The margins of `sole` (a spatial sole) under its force `force` (ConstrainedDynamics::force), with `rotation` the
-// sole frame's world rotation (body rotation times the contact placement's). No allocation.
+// sole frame's world rotation (body rotation times the contact placement's). A line contact (an edge) is the same
+// with its two ends as the edges (edge[0] the heel end, edge[1] the toe end) and `rotation` = [e, n × e, n], e its
+// direction in the ground plane (contact_frame_rotation). No allocation.
 SoleWrenchMargins sole_wrench_margins(const Contact& sole, const Matrix3& rotation, const ContactForce& force);
+
+// The rotation sole_wrench_margins takes for a sole or line contact on a body at world placement `body`: a sole's
+// frame rotation; a line's [e, n × e, n] with n the ground's normal under it and e its direction projected on the
+// plane.
+Matrix3 contact_frame_rotation(const Contact& contact, const Transform& body, const Ground& ground);
 
 }  // namespace heeltoe
