@@ -189,3 +189,40 @@ TEST_CASE("a spatial KKT solve does not allocate", "[contact][spatial][allocatio
     solver.solve(data, q, v, tau, *modes, ground, DriftControl::critically_damped(5.0));
   CHECK(test::AllocationCounter::stop() == 0);
 }
+
+TEST_CASE("a box on one edge pivots about it: α = −m g d / (I_x + m r²)", "[contact][spatial]") {
+  // The box tilted by φ about its bottom right edge (y = −0.1, z = −0.1, along x), which rests on flat ground with
+  // K = 2, turned by ψ about z: the mode choice holds the edge (a line contact, 5 rows; the two corners together
+  // would be redundant) and the box turns about it like a hinge, d the horizontal offset of its centre from the edge.
+  const double phi = GENERATE(0.3, 0.9), psi = GENERATE(0.0, 1.2);
+  const Model model = floating_box();
+  Data data(model);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const int edge = set.index("bottom.right");
+  const Ground ground(0.0, 2.0);
+  const Matrix3 r = Eigen::AngleAxisd(psi, Vector3::UnitZ()).toRotationMatrix() *
+                    Eigen::AngleAxisd(phi, Vector3::UnitX()).toRotationMatrix();
+  VectorX q = model.neutral_configuration();
+  q.head<3>() = -r * Vector3(0.0, -0.1, -0.1);   // the edge's line through the world origin's height 0
+  q.segment<4>(3) = Quaternion(r).coeffs();
+  const VectorX v = VectorX::Zero(model.nv());
+  ConstrainedDynamics solver(model, set);
+  const ModeSelection choice = select_consistent_modes(solver, data, q, v, v, set.all_off(), {edge}, ground);
+  REQUIRE(choice.found);
+  INFO(set.describe(choice.modes));
+  CHECK(choice.modes[edge].mode == ContactMode::Sticking);
+  CHECK_FALSE(choice.modes[sole].active());
+  const VectorX ddq = solver.solve(data, q, v, v, choice.modes, ground);
+  const double mass = 2.0, g = 9.81, d = 0.1 * (std::cos(phi) - std::sin(phi));
+  const double inertia = 0.013333333333333334 + mass * 0.02;
+  const Vector3 expected = -mass * g * d / inertia * (r.col(0));
+  CHECK((r * ddq.head<3>() - expected).norm() < 1e-9);
+  // The edge's normal force carries the weight less what the pivoting centre sheds; its centre of pressure lies
+  // at the box's middle, inside the edge.
+  const SoleWrenchMargins m = sole_wrench_margins(set[edge], contact_frame_rotation(set[edge], data.body_placement[set[edge].body], ground),
+                                                  solver.force(edge));
+  CHECK(m.lift > 0.0);
+  CHECK(std::abs(m.edge[0] - m.edge[1]) < 1e-9 * m.lift);
+  CHECK(std::abs(m.center_of_pressure.x()) < 1e-9);
+}

@@ -196,15 +196,20 @@ Vector3 point_acceleration(const Data& data, int body, const Vector3& point) {
 
 std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::vector<char> candidate, bool sticking,
                                              bool sliding, const std::vector<ContactState>& sticking_states) {
-  // Close the mask under sole ↔ (heel, toe) and sole ↔ corners and edges (two corners, or an edge, make a sole).
+  // Close the mask under sole ↔ (heel, toe) and sole ↔ corners and edges (three corners at the ground, counting the
+// ends of candidate edges, make a spatial sole flat).
   for (int i = 0; i < contacts.size(); ++i) {
     const Contact& c = contacts[i];
     if (c.kind != ContactKind::Sole) continue;
     if (c.spatial()) {
+      // The corners at the ground, as corners or as the ends of edges: three make the sole flat.
+      std::vector<char> down(contacts.size(), 0);
+      for (int k : c.corner_contacts) down[k] = candidate[k];
+      for (int e : c.edge_contacts)
+        if (candidate[e]) down[contacts[e].corner_contacts[0]] = down[contacts[e].corner_contacts[1]] = 1;
       int corners = 0;
-      for (int k : c.corner_contacts) corners += candidate[k] ? 1 : 0;
-      for (int k : c.edge_contacts) corners += candidate[k] ? 2 : 0;
-      if (corners >= 2) candidate[i] = 1;
+      for (int k : c.corner_contacts) corners += down[k];
+      if (corners >= 3) candidate[i] = 1;
       if (candidate[i]) {
         for (int k : c.corner_contacts) candidate[k] = 1;
         for (int k : c.edge_contacts) candidate[k] = 1;

@@ -91,8 +91,8 @@ struct CandidateGroup {
   std::vector<int> members;          // the contacts of the group
   std::vector<ModeOption> options;
 };
-// Expands the candidate mask (a candidate sole brings its heel and toe, or its corners; a candidate heel and toe, or
-// two corners, bring their sole) and lists every group's options: Off, Sticking (if `sticking`: the state
+// Expands the candidate mask (a candidate sole brings its heel and toe, or its corners and edges; a candidate heel
+// and toe, or three corners of a spatial sole counting the ends of candidate edges, bring their sole) and lists every group's options: Off, Sticking (if `sticking`: the state
 // `sticking_states[i]`), Sliding + and − (if `sliding`; a spatial contact: one Sliding option whose slip is zero, the
 // direction for the caller to choose, resolve_slip_directions in complementarity.hpp).
 std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::vector<char> candidate, bool sticking,
