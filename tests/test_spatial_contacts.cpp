@@ -9,6 +9,7 @@
 #include "heeltoe/heeltoe.hpp"
 #include "heeltoe/contact/constrained_dynamics.hpp"
 #include "heeltoe/contact/mode_selection.hpp"
+#include "heeltoe/contact/projection.hpp"
 #include "heeltoe/contact/sole_polygon.hpp"
 #include "allocation_counter.hpp"
 
@@ -225,4 +226,31 @@ TEST_CASE("a box on one edge pivots about it: α = −m g d / (I_x + m r²)", "[
   CHECK(m.lift > 0.0);
   CHECK(std::abs(m.edge[0] - m.edge[1]) < 1e-9 * m.lift);
   CHECK(std::abs(m.center_of_pressure.x()) < 1e-9);
+}
+
+TEST_CASE("spatial drift: projection puts a perturbed sole back flat at its anchor, J v = 0", "[contact][spatial]") {
+  // A box sticking on an incline, anchored, then moved off its constraints (position, tilt, yaw) and given a random
+  // velocity: project_to_constraints brings every spatial row's C(q) below 1e-12 and J v to rounding.
+  const Model model = floating_box();
+  Data data(model);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const Ground ground = Ground::inclined(0.25, -0.8, 0.7);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    const VectorX rest = resting_box(model, ground, u(rng));
+    ContactModes modes = set.all_off();
+    modes[sole] = ContactState::sticking_at(Vector3::Zero());
+    anchor_sticking_contacts(model, data, set, modes, rest, ground);
+    CHECK(constraint_residual(model, data, set, modes, ground, rest, VectorX::Zero(6)).position < 1e-14);
+    VectorX step(6), v(6);
+    for (int j = 0; j < 6; ++j) step[j] = 0.02 * u(rng), v[j] = u(rng);
+    VectorX q = integrate(model, rest, step);
+    CHECK(constraint_residual(model, data, set, modes, ground, q, v).position > 1e-3);
+    const ConstraintResidual r = project_to_constraints(model, data, set, modes, ground, q, v);
+    CHECK(r.position < 1e-12);
+    CHECK(r.velocity < 1e-12);
+    CHECK((q - rest).cwiseAbs().maxCoeff() < 1e-10);   // six rows fix all six coordinates: back where it was
+  }
 }
