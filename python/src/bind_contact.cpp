@@ -61,9 +61,15 @@ void bind_contacts(nb::module_& m) {
       .def("active", &ContactState::active);
   nb::class_<ContactSet>(m, "ContactSet", "Contacts against the ground; modes select their constraint rows.")
       .def(nb::init<>())
-      .def("add_point", nb::overload_cast<const Model&, const std::string&, const std::string&>(&ContactSet::add_point),
+      .def("add_point",
+           [](ContactSet& set, const Model& model, const std::string& name, const std::string& frame) {
+             return set.add_point(model, name, frame);
+           },
            "model"_a, "name"_a, "frame"_a, "A point contact at a model frame's origin; returns its index.")
-      .def("add_sole", &ContactSet::add_sole, "model"_a, "name"_a, "frame"_a, "heel"_a, "toe"_a,
+      .def("add_sole",
+           [](ContactSet& set, const Model& model, const std::string& name, const std::string& frame, double heel,
+              double toe) { return set.add_sole(model, name, frame, heel, toe); },
+           "model"_a, "name"_a, "frame"_a, "heel"_a, "toe"_a,
            "A flat sole (and its points '<name>.heel', '<name>.toe'); returns the sole's index.")
       .def_prop_ro("size", &ContactSet::size)
       .def("__len__", &ContactSet::size)
