@@ -149,6 +149,20 @@ void backward_pass(const Model& model, Data& data) {
   }
 }
 
+// out = −a b (n × n each) in tiles of at most 64 × 64, so that Eigen's matrix product keeps its packing buffers on
+// the stack (below EIGEN_STACK_ALLOCATION_LIMIT) for any n: no heap allocation.
+void multiply_negated(const MatrixX& a, const MatrixX& b, MatrixX& out) {
+  constexpr Eigen::Index tile = 64;
+  const Eigen::Index n = a.rows();
+  for (Eigen::Index c = 0; c < n; c += tile)
+    for (Eigen::Index r = 0; r < n; r += tile) {
+      const Eigen::Index rows = std::min(tile, n - r), cols = std::min(tile, n - c);
+      auto block = out.block(r, c, rows, cols);
+      block.setZero();
+      block.noalias() -= a.middleRows(r, rows) * b.middleCols(c, cols);
+    }
+}
+
 }  // namespace
 
 const DynamicsDerivatives& rnea_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
@@ -170,16 +184,13 @@ const DynamicsDerivatives& aba_derivatives(const Model& model, Data& data, Const
   const DynamicsDerivatives& id = rnea_derivatives(model, data, q, v, ddq);
   if (!factor_mass_matrix(data.coordinate_parent, id.d_du, data.mass_factor))
     throw SolverError("aba_derivatives: the mass matrix is not positive definite");
-  // ∂q̈/∂q = −M⁻¹ ∂τ/∂q, ∂q̈/∂v = −M⁻¹ ∂τ/∂v, ∂q̈/∂τ = M⁻¹: the sparse factor's sweeps on the transposed
-  // right-hand sides (whole contiguous columns at a time), then transposed back in place.
+  // ∂q̈/∂τ = M⁻¹ from the sparse factor (invert_with_mass_factor), then ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
+  // ∂q̈/∂v = −M⁻¹ ∂τ/∂v as blocked matrix products: the sweeps on 2 nv dense right-hand sides cost O(nv Σ dᵢ)
+  // vector updates, O(nv³) on a chain, at a fraction of a matrix product's throughput.
   DynamicsDerivatives& fd = data.aba_partials;
-  fd.d_dq = -id.d_dq.transpose();
-  fd.d_dv = -id.d_dv.transpose();
-  fd.d_du.setIdentity();
-  for (MatrixX* x : {&fd.d_dq, &fd.d_dv, &fd.d_du}) {
-    solve_transposed_with_mass_factor(data.coordinate_parent, data.mass_factor, *x);
-    x->transposeInPlace();
-  }
+  invert_with_mass_factor(data.coordinate_parent, data.mass_factor, fd.d_du);
+  multiply_negated(fd.d_du, id.d_dq, fd.d_dq);
+  multiply_negated(fd.d_du, id.d_dv, fd.d_dv);
   return fd;
 }
 

@@ -76,6 +76,27 @@ void solve_transposed_with_mass_factor(const std::vector<int>& parent, const Row
   }
 }
 
+void invert_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& factor, MatrixX& inverse) {
+  const int n = static_cast<int>(parent.size());
+  const Eigen::Index stride = inverse.outerStride();
+  double* const x = inverse.data();
+  inverse.setIdentity();
+  // Lᵀ Y = I from the leaves: column i of Y is zero above row i (only descendants, of larger index, feed it).
+  for (int i = n - 1; i >= 0; --i) {
+    double* const xi = x + i * stride + i;
+    divide(xi, factor(i, i), n - i);
+    for (int j = parent[i]; j >= 0; j = parent[j]) subtract_scaled(x + j * stride + i, factor(i, j), xi, n - i);
+  }
+  // L X = Y from the root, rows r ≥ i of each column i only (M⁻¹ is symmetric), then the other triangle.
+  for (int i = 0; i < n; ++i) {
+    double* const xi = x + i * stride + i;
+    for (int j = parent[i]; j >= 0; j = parent[j]) subtract_scaled(xi, factor(i, j), x + j * stride + i, n - i);
+    divide(xi, factor(i, i), n - i);
+  }
+  for (int c = 1; c < n; ++c)
+    for (int r = 0; r < c; ++r) inverse(r, c) = inverse(c, r);
+}
+
 MassMatrixFactor::MassMatrixFactor(const Model& model)
     : parent_(coordinate_parents(model)), factor_(RowMatrixX::Zero(model.nv(), model.nv())) {}
 

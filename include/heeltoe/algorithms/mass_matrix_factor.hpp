@@ -30,6 +30,10 @@ void solve_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& fa
 // run over the k right-hand sides in vector instructions.
 void solve_transposed_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& factor,
                                        Eigen::Ref<MatrixX> xt);
+// M⁻¹ (nv × nv) from the factor: the two sweeps on I, each column only from its own index down (Lᵀ's sweep on e_i
+// leaves rows above i zero, and the symmetric half suffices), then mirrored: O(Σ_i d_i (nv − i)) updates, a third
+// of solve_transposed_with_mass_factor on I.
+void invert_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& factor, MatrixX& inverse);
 
 class MassMatrixFactor {
  public:
