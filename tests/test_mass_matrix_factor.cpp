@@ -124,3 +124,23 @@ TEST_CASE("the sparse mass-matrix factor does not allocate", "[dynamics][allocat
   CHECK(test::allocations_in([&] { factor.solve_in_place(x); }) == 0);
   CHECK(test::allocations_in([&] { factor.solve_in_place(cols); }) == 0);
 }
+
+TEST_CASE("invert_with_mass_factor gives M⁻¹ on every tree and base, without allocating", "[dynamics][allocations]") {
+  std::mt19937 rng(17);
+  for (Base base : test::all_bases) {
+    const Model model = test::branching_tree(base);
+    Data data(model);
+    const VectorX q = random_configuration(model, rng);
+    const MatrixX mass = crba(model, data, q);
+    const std::vector<int> parent = coordinate_parents(model);
+    RowMatrixX factor = RowMatrixX::Zero(model.nv(), model.nv());
+    REQUIRE(factor_mass_matrix(parent, mass, factor));
+    MatrixX inverse(model.nv(), model.nv());
+    CHECK(test::allocations_in([&] { invert_with_mass_factor(parent, factor, inverse); }) == 0);
+    // Against Eigen's dense inverse, and M M⁻¹ = I (M of these trees has a condition number below 1e4).
+    const MatrixX dense = Eigen::LLT<MatrixX>(mass).solve(MatrixX::Identity(model.nv(), model.nv()));
+    INFO(test::base_name(base));
+    CHECK((inverse - dense).cwiseAbs().maxCoeff() < 1e-11 * (1.0 + dense.cwiseAbs().maxCoeff()));
+    CHECK((mass * inverse - MatrixX::Identity(model.nv(), model.nv())).cwiseAbs().maxCoeff() < 1e-11);
+  }
+}
