@@ -58,7 +58,8 @@ void ImpactDerivatives::compute(Data& data, ConstVectorRef q, ConstVectorRef v_m
   bordered_->solve(jump_, impulses_);
   velocity_after_ = v_minus + jump_;
   detail::fill_contact_forces(contacts_, modes, m, rows.contact.data(), rows.kind.data(), rows.friction.data(),
-                              impulses_.data(), contact_impulses_, moment_friction_);
+                              rows.force.data(), rows.torque.data(), impulses_.data(), contact_impulses_,
+                              moment_friction_);
   // ∂(M w)/∂q at w = v⁺ − v⁻, the rows' ∂(J v⁺)/∂q and the impulses' ∂(ĴᵀΛ)/∂q (placements of q in data).
   rnea_derivatives(model_, data, q, zero_, jump_);
   velocity_dq_ = data.rnea_partials.d_dq - gravity_dq_;

@@ -15,6 +15,7 @@ struct RowStorage {
   std::vector<int> contact;           // per row
   std::vector<RowKind> kind;          // per row
   std::vector<double> friction;       // per row
+  std::vector<Vector3> force, torque; // per row: its world force and torque directions (constraint_rows.hpp)
   Matrix3X point_jacobian;            // scratch (3 × nv)
   Matrix6X frame_jacobian;            // scratch (6 × nv)
 
@@ -32,6 +33,8 @@ struct RowStorage {
     contact.assign(capacity, -1);
     kind.assign(capacity, RowKind::Normal);
     friction.assign(capacity, 0.0);
+    force.assign(capacity, Vector3::Zero());
+    torque.assign(capacity, Vector3::Zero());
     point_jacobian.setZero(3, nv);
     frame_jacobian.setZero(6, nv);
   }
@@ -41,7 +44,7 @@ struct RowStorage {
                const Ground& ground) {
     return assemble_constraint_rows(model, data, VectorX(), false, contacts, modes, ground,
                                     {jacobian, force_jacobian, bias, position, contact.data(), kind.data(),
-                                     friction.data(), point_jacobian, frame_jacobian});
+                                     friction.data(), force.data(), torque.data(), point_jacobian, frame_jacobian});
   }
 };
 
