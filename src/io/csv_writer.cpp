@@ -1,43 +1,29 @@
 #include "heeltoe/io/csv_writer.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
-#include <cstring>
 
 #include "heeltoe/core/error.hpp"
-#include "heeltoe/io/temporary_files.hpp"
 
 namespace heeltoe {
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), temporary_(path + ".tmp" + std::to_string(::getpid())), columns_(columns.size()) {
+namespace {
+
+// The column count; ArgumentError for none, before any file is made.
+std::size_t checked_columns(const std::string& path, const std::vector<std::string>& columns) {
   if (path.empty()) throw ArgumentError("an output path is empty");
   // A header of no columns is an empty line, which reads back as one column with an empty name (found by fuzzing).
   if (columns.empty()) throw ArgumentError(path + ": a CSV file needs at least one column");
-  // Only regular files: renaming onto /dev/null or a folder would replace or fail on something that is not ours.
-  struct stat info {};
-  if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
-    throw Error(path + ": exists and is not a regular file (" +
-                (S_ISDIR(info.st_mode) ? "a folder" : "a device, pipe or socket") + "); heeltoe writes only regular files");
-  temporary_slot_ = register_temporary(temporary_);
-  file_ = std::fopen(temporary_.c_str(), "wb");
-  if (!file_) {
-    unregister_temporary(temporary_slot_);
-    throw Error(path + ": cannot create the file (" + std::strerror(errno) + ")");
-  }
+  return columns.size();
+}
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
+    : columns_(checked_columns(path, columns)), file_(path) {
   buffer_.reserve(1 << 16);
   for (const std::string& c : columns) text(c);
   end_row();
   rows_ = 0;
-}
-
-CsvWriter::~CsvWriter() {
-  if (file_) std::fclose(file_);
-  if (!committed_) std::remove(temporary_.c_str());
-  unregister_temporary(temporary_slot_);
 }
 
 void CsvWriter::field_separator() {
@@ -70,7 +56,7 @@ CsvWriter& CsvWriter::text(const std::string& value) {
 
 void CsvWriter::end_row() {
   if (fields_ != columns_)
-    throw ArgumentError(path_ + ": a row has " + std::to_string(fields_) + " fields, the header " +
+    throw ArgumentError(path() + ": a row has " + std::to_string(fields_) + " fields, the header " +
                         std::to_string(columns_));
   buffer_ += '\n';
   fields_ = 0;
@@ -80,27 +66,18 @@ void CsvWriter::end_row() {
 
 void CsvWriter::flush_buffer() {
   if (buffer_.empty()) return;
-  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
-    throw Error(path_ + ": write failed (" + std::strerror(errno) + ")");
+  file_.write(buffer_);
   buffer_.clear();
 }
 
 void CsvWriter::finish() {
-  if (!file_) return;
   flush_buffer();
-  const int closed = std::fclose(file_);
-  file_ = nullptr;
-  if (closed != 0) throw Error(path_ + ": write failed (" + std::strerror(errno) + ")");
+  file_.finish();
 }
 
 void CsvWriter::publish() {
-  if (committed_) return;
-  finish();
-  if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
-    throw Error(path_ + ": cannot rename the finished file into place (" + std::strerror(errno) + ")");
-  committed_ = true;
-  unregister_temporary(temporary_slot_);
-  temporary_slot_ = -1;
+  flush_buffer();
+  file_.publish();
 }
 
 void commit_together(const std::vector<CsvWriter*>& writers) {

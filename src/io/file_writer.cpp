@@ -40,11 +40,16 @@ FileWriter& FileWriter::write(const char* data, std::size_t size) {
   return *this;
 }
 
-void FileWriter::commit() {
-  if (committed_) return;
+void FileWriter::finish() {
+  if (!file_) return;
   const int closed = std::fclose(file_);
   file_ = nullptr;
   if (closed != 0) throw Error(path_ + ": write failed (" + std::strerror(errno) + ")");
+}
+
+void FileWriter::publish() {
+  if (committed_) return;
+  finish();
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
     throw Error(path_ + ": cannot rename the finished file into place (" + std::strerror(errno) + ")");
   committed_ = true;

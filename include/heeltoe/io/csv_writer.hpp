@@ -11,9 +11,10 @@
 // quoted only when they hold a comma, a quote or a line break (RFC 4180).
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <vector>
+
+#include "heeltoe/io/file_writer.hpp"
 
 namespace heeltoe {
 
@@ -22,9 +23,6 @@ class CsvWriter {
   // Opens "<path>.tmp<pid>" and writes the header row. Throws Error naming the path if it cannot be created, and
   // ArgumentError for no columns.
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
-  ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
 
   CsvWriter& number(double value);
   CsvWriter& text(const std::string& value);
@@ -40,20 +38,17 @@ class CsvWriter {
   void finish();
   void publish();
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
   std::size_t columns() const { return columns_; }
   long rows() const { return rows_; }
 
  private:
   void field_separator();
   void flush_buffer();
-  std::string path_, temporary_;
-  std::FILE* file_ = nullptr;
-  int temporary_slot_ = -1;
+  std::size_t columns_ = 0, fields_ = 0;   // columns_ first: checked before the file is opened
+  FileWriter file_;                         // the temporary file and its rename
   std::string buffer_;
-  std::size_t columns_ = 0, fields_ = 0;
   long rows_ = 0;
-  bool committed_ = false;
 };
 
 // Finishes every writer, then renames each into place; when a rename fails, the outputs already renamed are removed

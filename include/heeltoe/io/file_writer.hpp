@@ -1,4 +1,4 @@
-// One output file that is never left half-written, as CsvWriter does for CSV: the bytes go to a temporary file
+// One output file that is never left half-written (CsvWriter writes through one): the bytes go to a temporary file
 // beside the target ("<path>.tmp<pid>", registered for removal on SIGINT and SIGTERM, temporary_files.hpp), which
 // commit() renames onto the target. A writer destroyed without commit() removes its temporary file, so a failed run
 // leaves no output. Only regular files are written: a target that exists and is anything else is refused.
@@ -20,7 +20,14 @@ class FileWriter {
   FileWriter& write(const char* data, std::size_t size);
   FileWriter& write(const std::string& text) { return write(text.data(), text.size()); }
   // Flushes, closes (where a full disk shows) and renames onto the target; Error naming the path on failure.
-  void commit();
+  void commit() {
+    finish();
+    publish();
+  }
+  // The two halves of commit(): close the temporary file, then rename it (commit_together renames several files
+  // only once all are closed).
+  void finish();
+  void publish();
 
   const std::string& path() const { return path_; }
   long long bytes() const { return bytes_; }
