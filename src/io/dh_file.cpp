@@ -295,6 +295,8 @@ class Reader {
         if (i < s.words.size() && s.words[i] == "on") {
           const double k = value(s, i + 1, "link number");
           if (k != std::floor(k)) fail_at(s.where, "link number must be an integer");
+          // (Checked before the conversion: a double beyond int's range does not convert; found by fuzzing.)
+          if (!(k >= 0.0 && k <= chain_->size())) fail_at(s.where, "link number out of range 0 … the links so far");
           link = static_cast<int>(k);
           i += 2;
         }
