@@ -95,9 +95,17 @@ void normalize(const Model& model, Eigen::Ref<VectorX> q) {
 }
 
 VectorX configuration_rate(const Model& model, ConstVectorRef q, ConstVectorRef v) {
+  VectorX qdot(model.nq());
+  configuration_rate(model, q, v, qdot);
+  return qdot;
+}
+
+void configuration_rate(const Model& model, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdot) {
   check_vector(q, model.nq(), "q", "configuration_rate");
   check_vector(v, model.nv(), "v", "configuration_rate");
-  VectorX qdot(model.nq());
+  if (qdot.size() != model.nq())
+    throw ArgumentError("configuration_rate: qdot has size " + std::to_string(qdot.size()) + ", expected " +
+                        std::to_string(model.nq()));
   for (int b = 1; b < model.nbodies(); ++b) {
     const int iq = model.q_index(b), iv = model.v_index(b);
     if (model.joint_type(b) != JointType::Floating) {
@@ -111,7 +119,6 @@ VectorX configuration_rate(const Model& model, ConstVectorRef q, ConstVectorRef 
     const Quaternion rate = quat * w;
     store_quaternion(qdot, iq, Quaternion(0.5 * rate.w(), 0.5 * rate.x(), 0.5 * rate.y(), 0.5 * rate.z()));
   }
-  return qdot;
 }
 
 VectorX random_configuration(const Model& model, std::mt19937& rng) {

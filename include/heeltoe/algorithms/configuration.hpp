@@ -16,6 +16,8 @@ VectorX difference(const Model& model, ConstVectorRef q0, ConstVectorRef q1);
 void normalize(const Model& model, Eigen::Ref<VectorX> q);
 // q̇ (nq) from v (nv): joint rates for 1-DOF joints; ṗ = R v and the quaternion rate ½ q ⊗ (ω, 0) for a base.
 VectorX configuration_rate(const Model& model, ConstVectorRef q, ConstVectorRef v);
+// The same into `qdot` (nq), without allocation (the right-hand side of a simulation on a floating base).
+void configuration_rate(const Model& model, ConstVectorRef q, ConstVectorRef v, Eigen::Ref<VectorX> qdot);
 // A configuration drawn uniformly within finite joint limits (else within ±π or ±1 m) and a random unit
 // quaternion with a base position in ±1 m.
 VectorX random_configuration(const Model& model, std::mt19937& rng);
