@@ -210,6 +210,9 @@ std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::ve
       int corners = 0;
       for (int k : c.corner_contacts) corners += down[k];
       if (corners >= 3) candidate[i] = 1;
+      // Both ends of an edge at the ground: the foot may rest on that edge.
+      for (int e : c.edge_contacts)
+        if (down[contacts[e].corner_contacts[0]] && down[contacts[e].corner_contacts[1]]) candidate[e] = 1;
       if (candidate[i]) {
         for (int k : c.corner_contacts) candidate[k] = 1;
         for (int k : c.edge_contacts) candidate[k] = 1;
@@ -244,6 +247,13 @@ std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::ve
       g.members = {i, c.heel_contact, c.toe_contact};
     } else if (c.sole >= 0 && candidate[c.sole]) {
       continue;   // grouped with its sole
+    } else if (c.sole >= 0 && contacts[c.sole].spatial()) {
+      // A corner or edge of a spatial sole that is not a candidate itself: the sole's candidate corners and edges
+      // are one group all the same (one of them active at most).
+      const Contact& sole = contacts[c.sole];
+      for (const std::vector<int>* part : {&sole.corner_contacts, &sole.edge_contacts})
+        for (int k : *part)
+          if (candidate[k]) g.members.push_back(k);
     } else {
       g.members = {i};
     }

@@ -92,7 +92,9 @@ struct CandidateGroup {
   std::vector<ModeOption> options;
 };
 // Expands the candidate mask (a candidate sole brings its heel and toe, or its corners and edges; a candidate heel
-// and toe, or three corners of a spatial sole counting the ends of candidate edges, bring their sole) and lists every group's options: Off, Sticking (if `sticking`: the state
+// and toe, or three corners of a spatial sole counting the ends of candidate edges, bring their sole; the two
+// corners of an edge bring the edge), groups it (a sole with its points; a spatial sole's candidate corners and edges
+// as one group, with or without the sole) and lists every group's options: Off, Sticking (if `sticking`: the state
 // `sticking_states[i]`), Sliding + and − (if `sliding`; a spatial contact: one Sliding option whose slip is zero, the
 // direction for the caller to choose, resolve_slip_directions in complementarity.hpp).
 std::vector<CandidateGroup> candidate_groups(const ContactSet& contacts, std::vector<char> candidate, bool sticking,

@@ -9,7 +9,7 @@ double pitch_angle(const Matrix3& r) { return std::atan2(-r(2, 0), r(0, 0)); }
 
 double point_gap(const Data& data, int body, const Vector3& point, const Ground& ground) {
   const Vector3 p = data.body_placement[body].act_point(point);
-  return p.z() - ground.height(p.x());
+  return ground.distance(p);   // z − h(x) on a flat region, bit for bit
 }
 
 ContactKinematics contact_kinematics(const Model&, const Data& data, const Contact& contact, const Ground& ground) {

@@ -37,7 +37,8 @@ ContactKinematics contact_kinematics(const Model& model, const Data& data, const
                                      const Ground& ground);
 
 // Height above the ground of a point fixed on `body` at `point` (body coordinates), from the placements of the last
-// forward_kinematics (m). Turnover detection for any frame: point_gap(model, data, f.body, f.placement.translation).
+// forward_kinematics (m; against the plane of the region under it). Turnover detection for any frame:
+// point_gap(data, f.body, f.placement.translation, ground).
 double point_gap(const Data& data, int body, const Vector3& point, const Ground& ground);
 
 // World pitch about +y (rad) of a rotation whose x axis is (cos θ, ·, −sin θ): atan2(−R(2,0), R(0,0)).
