@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "heeltoe/algorithms/configuration.hpp"
 #include "heeltoe/algorithms/energy.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
@@ -36,12 +37,13 @@ bool ContactSimulator::holds(double t, const ContactModes& trial) {
   VectorX q_trial = q_, v_trial = v_;
   try {
     project_to_constraints(model_, *data_, contacts_, trial, ground_, q_trial, v_trial);
+    settle_slip_onsets(trial, q_trial, v_trial);
   } catch (const SolverError&) {
     return false;
   }
   q_ = q_trial;
   v_ = v_trial;
-  std::vector<double> x(2 * nv_);
+  std::vector<double> x(state_size());
   store_state(x.data());
   forward_kinematics(model_, *data_, q_, v_);
   const std::vector<Witness> witnesses = make_witnesses(trial);
@@ -100,12 +102,13 @@ ResetOutcome ContactSimulator::reset(double t, double* x, const std::vector<int>
     event.fired.push_back(w);
     outcome.condition += (outcome.condition.empty() ? "" : " & ") + describe(w);
     if (w.kind == WitnessKind::Gap) closing.push_back(w.index);
-    if (w.kind != WitnessKind::RegionEdge) only_region_edges = false;
+    if (w.kind != WitnessKind::RegionEdge && w.kind != WitnessKind::SlipTurn) only_region_edges = false;
   }
   load_state(x);
   event.energy_before = kinetic_energy(model_, *data_, q_, v_);
 
-  // The interpolated root state back onto the old mode's constraints.
+  // The interpolated root state back onto the unit quaternion and the old mode's constraints.
+  if (floating_) normalize(model_, q_);
   project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
   store_state(x);
 
@@ -126,8 +129,19 @@ ResetOutcome ContactSimulator::reset(double t, double* x, const std::vector<int>
     return outcome;
   }
 
-  // A region edge alone changes no mode: the new witnesses read the new region's friction bound. Any other event
-  // ends in the mode choice, then the controller's event hook.
+  // A region edge alone changes no mode: the new witnesses read the new region's friction bound. A slip that has
+  // turned (spatial) slides on along its new direction, committed for the controller. Any other event ends in the
+  // mode choice, then the controller's event hook.
+  bool turned = false;
+  for (const Witness& w : event.fired)
+    if (only_region_edges && w.kind == WitnessKind::SlipTurn) {
+      reanchor_slip(w.index);
+      turned = true;
+    }
+  if (turned) {
+    sensed_ = modes_;
+    controller_.on_event(t, q_, v_, sensors());
+  }
   if (!only_region_edges) {
     double t_after = t;
     event.passage_steps = choose_after_event(t_after, closing);
@@ -150,7 +164,8 @@ int ContactSimulator::pass_through(double& t, const ContactModes& proposed, Cont
   //   M (v⁺ − v) = h (τ − h(q, v) − D v) + Ĵᵀ Λ,   J v⁺ = 0 on the kept contacts, released ones separating,
   // with every contact at the ground a candidate, solved by the impact map (the contact layer's one core at
   // impulse level: Λ in the cone, sliding the way it moves); then q ← q + h v⁺, onto the kept constraints. After
-  // each step the acceleration-level choice is tried again; the first mode that holds ends the passage.
+  // each step the acceleration-level choice is tried again; the first mode that holds ends the passage. (On a
+  // floating base q ← q ⊕ h v⁺, by integrate.)
   const double h = options_.passage_step;
   const int max_steps = std::max(1, static_cast<int>(options_.max_passage_time / h));
   ContactModes modes = proposed;
@@ -170,9 +185,9 @@ int ContactSimulator::pass_through(double& t, const ContactModes& proposed, Cont
       if (k.gap + h * std::min(k.normal_velocity, 0.0) <= kTouchGap) closing.push_back(c);
     }
     modes = impact_->apply(*data_, q_, v_, modes, closing, ground_).modes;
-    q_ += h * v_;   // fixed or planar base: q̇ = v
+    advance_configuration(h);
     t += h;
-    anchor_sticking_contacts(model_, *data_, contacts_, modes, q_);
+    anchor_sticking_contacts(model_, *data_, contacts_, modes, q_, ground_);
     project_to_constraints(model_, *data_, contacts_, modes, ground_, q_, v_);
     // A turnover during the passage ends it (its witness fires at the restart).
     forward_kinematics(model_, *data_, q_);
@@ -195,6 +210,7 @@ ResetOutcome ContactSimulator::pass_accumulation(double t, double* x) {
   ResetOutcome outcome;
   solved_ = solved_kinematics_ = false;
   load_state(x);
+  if (floating_) normalize(model_, q_);
   ContactEvent event;
   event.time = t;
   event.before = modes_;
@@ -212,6 +228,7 @@ ResetOutcome ContactSimulator::pass_accumulation(double t, double* x) {
   ++passages_;
   modes_ = sensed_ = chosen;
   project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  settle_slip_onsets(modes_, q_, v_);
   controller_.on_event(t_after, q_, v_, sensors());
   store_state(x);
   rebuild_witnesses();
@@ -249,7 +266,7 @@ int ContactSimulator::choose_after_event(double& t, const std::vector<int>& clos
     for (int c : closing) resting[c] = ContactState::sliding(1);   // its normal row only
     project_to_constraints(model_, *data_, contacts_, resting, ground_, q_, v_);
   }
-  anchor_sticking_contacts(model_, *data_, contacts_, proposed, q_);
+  anchor_sticking_contacts(model_, *data_, contacts_, proposed, q_, ground_);
   project_to_constraints(model_, *data_, contacts_, proposed, ground_, q_, v_);
 
   // The modes: the best admissible assignment of the touching contacts whose witnesses hold (choose_modes). Where
@@ -265,6 +282,7 @@ int ContactSimulator::choose_after_event(double& t, const std::vector<int>& clos
   }
   modes_ = chosen;
   project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  settle_slip_onsets(modes_, q_, v_);
   return steps;
 }
 

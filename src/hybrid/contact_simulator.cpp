@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "heeltoe/algorithms/center_of_mass.hpp"
+#include "heeltoe/algorithms/configuration.hpp"
 #include "heeltoe/algorithms/energy.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
@@ -36,27 +37,30 @@ ContactSimulator::ContactSimulator(const Model& model, const ContactSet& contact
       turnover_(std::move(turnover)),
       controller_(controller),
       options_(options) {
-  if (model.nq() != model.nv())
-    throw ModelError("contact simulator: model '" + model.name() + "' has nq = " + std::to_string(model.nq()) +
-                     " != nv = " + std::to_string(model.nv()) + "; it simulates fixed and planar bases");
+  nq_ = model.nq();
   nv_ = model.nv();
+  for (int b = 1; b < model.nbodies(); ++b)
+    if (model.joint_type(b) == JointType::Floating) floating_ = true;
   data_ = std::make_unique<Data>(model);
   dynamics_ = std::make_unique<ConstrainedDynamics>(model, contacts);
   impact_ = std::make_unique<ImpactMap>(model, contacts);
-  // The feet: each sole with its heel and toe, each point that belongs to no sole.
+  // The feet: each sole with its heel and toe (a spatial sole: with its corners and edges), each point that belongs
+  // to no sole.
   for (int c = 0; c < contacts.size(); ++c) {
     const Contact& k = contacts[c];
-    if (k.kind == ContactKind::Sole) families_.push_back({c, k.heel_contact, k.toe_contact, -1});
-    else if (k.sole < 0) families_.push_back({-1, -1, -1, c});
+    if (k.spatial()) spatial_sliding_possible_ = true;
+    if (k.kind == ContactKind::Sole) families_.push_back({c, k.heel_contact, k.toe_contact, -1, k.spatial()});
+    else if (k.kind == ContactKind::Point && k.sole < 0) families_.push_back({-1, -1, -1, c, k.spatial()});
   }
-  q_ = VectorX::Zero(nv_);
+  q_ = VectorX::Zero(nq_);
   v_ = VectorX::Zero(nv_);
   tau_ = VectorX::Zero(nv_);
-  solved_x_.assign(2 * nv_, 0.0);
-  probe_ = WitnessProbe(2 * nv_);
+  rate_ = VectorX::Zero(nq_);
+  solved_x_.assign(state_size(), 0.0);
+  probe_ = WitnessProbe(state_size());
   // 1e-6 of the weight per 1e-9 of the integrator's tolerance.
   force_scale_ = 1e3 * model.total_mass() * model.gravity().norm();
-  modes_ = sensed_ = contacts.all_off();
+  modes_ = sensed_ = solve_modes_ = contacts.all_off();
 }
 
 ContactSimulator::~ContactSimulator() = default;
@@ -64,15 +68,18 @@ ContactSimulator::~ContactSimulator() = default;
 std::vector<double> ContactSimulator::start(double t, const VectorX& q, const VectorX& v,
                                             const ContactModes& proposed_modes) {
   contacts_.check(proposed_modes, "ContactSimulator::start");
+  check_vector(q, nq_, "q", "ContactSimulator::start");
+  check_vector(v, nv_, "v", "ContactSimulator::start");
   solved_ = solved_kinematics_ = false;
   q_ = q;
   v_ = v;
+  normalize(model_, q_);
   // The proposal's sticking contacts held where they are, the state on its constraints.
   ContactModes proposed = proposed_modes;
-  anchor_sticking_contacts(model_, *data_, contacts_, proposed, q_);
+  anchor_sticking_contacts(model_, *data_, contacts_, proposed, q_, ground_);
   modes_ = sensed_ = proposed;
   project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
-  std::vector<double> x(2 * nv_);
+  std::vector<double> x(state_size());
   store_state(x.data());
   solve(t, x.data(), modes_);
   // Every touching contact a candidate of the choice.
@@ -82,6 +89,7 @@ std::vector<double> ContactSimulator::start(double t, const VectorX& q, const Ve
                       diagnose(t, proposed, touching_contacts(proposed)));
   modes_ = sensed_ = chosen;
   project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  settle_slip_onsets(modes_, q_, v_);
   store_state(x.data());
   controller_.start(t, q_, v_, sensors());
   rebuild_witnesses();
@@ -90,17 +98,19 @@ std::vector<double> ContactSimulator::start(double t, const VectorX& q, const Ve
 }
 
 void ContactSimulator::load_state(const double* x) {
-  for (int i = 0; i < nv_; ++i) {
-    q_[i] = x[i];
-    v_[i] = x[nv_ + i];
-  }
+  // x = (q, v): nq then nv values.
+  for (int i = 0; i < nq_; ++i) q_[i] = x[i];
+  for (int i = 0; i < nv_; ++i) v_[i] = x[nq_ + i];
 }
 
 void ContactSimulator::store_state(double* x) const {
-  for (int i = 0; i < nv_; ++i) {
-    x[i] = q_[i];
-    x[nv_ + i] = v_[i];
-  }
+  for (int i = 0; i < nq_; ++i) x[i] = q_[i];
+  for (int i = 0; i < nv_; ++i) x[nq_ + i] = v_[i];
+}
+
+void ContactSimulator::advance_configuration(double h) {
+  if (floating_) q_ = integrate(model_, q_, v_, h);
+  else q_ += h * v_;   // fixed or planar base: q̇ = v
 }
 
 void ContactSimulator::solve(double t, const double* x, const ContactModes& modes) {
@@ -108,7 +118,9 @@ void ContactSimulator::solve(double t, const double* x, const ContactModes& mode
   // τ from the controller, which sees the contacts committed at the last event (its sensors), then q̈ and the
   // contact forces for `modes` (Eq. 13/17).
   controller_.torque(t, q_, v_, sensors(), *data_, tau_);
-  dynamics_->solve(*data_, q_, v_, tau_, modes, ground_, options_.drift);
+  // A sliding spatial contact's friction opposes its slip velocity at this state (with_current_slip).
+  const ContactModes& solved = spatial_sliding_possible_ ? with_current_slip(modes) : modes;
+  dynamics_->solve(*data_, q_, v_, tau_, solved, ground_, options_.drift);
   ++solves_;
 }
 
@@ -130,6 +142,13 @@ void ContactSimulator::derivative(double t, const double* x, double* xdot) {
 
 void ContactSimulator::write_derivative(const double* x, double* xdot) const {
   const VectorX& a = dynamics_->acceleration();
+  if (floating_) {
+    // q̇ = configuration_rate(q, v): ṗ = R v and the quaternion's rate on the base, v elsewhere.
+    configuration_rate(model_, Eigen::Map<const VectorX>(x, nq_), Eigen::Map<const VectorX>(x + nq_, nv_), rate_);
+    for (int i = 0; i < nq_; ++i) xdot[i] = rate_[i];
+    for (int i = 0; i < nv_; ++i) xdot[nq_ + i] = a[i];
+    return;
+  }
   for (int i = 0; i < nv_; ++i) {
     xdot[i] = x[nv_ + i];   // q̇ = v (fixed or planar base: nq = nv)
     xdot[nv_ + i] = a[i];
@@ -147,6 +166,10 @@ std::vector<int> ContactSimulator::touching_contacts(const ContactModes& modes, 
   };
   std::vector<int> touching;
   for (const Family& f : families_) {
+    if (f.spatial) {
+      add_touching_spatial(f, modes, closing, touching);
+      continue;
+    }
     if (f.point >= 0) {
       if (modes[f.point].active() || touches(f.point)) touching.push_back(f.point);
       continue;
@@ -168,7 +191,7 @@ std::string ContactSimulator::diagnose(double t, const ContactModes& proposed, c
   std::ostringstream out;
   out << "proposed " << contacts_.describe(proposed) << "; candidates";
   for (int c : candidates) out << " " << contacts_[c].name;
-  std::vector<double> x(2 * nv_);
+  std::vector<double> x(state_size());
   store_state(x.data());
   const VectorX q = q_, v = v_;
   try {
@@ -197,6 +220,8 @@ std::string ContactSimulator::diagnose(double t, const ContactModes& proposed, c
 bool ContactSimulator::project(double, double* x) {
   solved_ = solved_kinematics_ = false;
   load_state(x);
+  // The quaternion back on the unit sphere (the integrators move it off at second order), then the constraints.
+  if (floating_) normalize(model_, q_);
   project_to_constraints(model_, *data_, contacts_, modes_, ground_, q_, v_);
   store_state(x);
   return true;

@@ -18,6 +18,9 @@ const char* to_string(WitnessKind kind) {
     case WitnessKind::Slip: return "slip";
     case WitnessKind::RegionEdge: return "region edge";
     case WitnessKind::Turnover: return "turnover";
+    case WitnessKind::CentreOfPressure: return "centre of pressure";
+    case WitnessKind::Spin: return "spin";
+    case WitnessKind::SlipTurn: return "slip turn";
   }
   return "?";
 }
@@ -25,6 +28,7 @@ const char* to_string(WitnessKind kind) {
 std::string ContactSimulator::describe(const Witness& w) const {
   if (w.kind == WitnessKind::Turnover) return "turnover: " + turnover_.at(w.index).frame;
   const Contact& c = contacts_[w.index];
+  if (c.spatial()) return describe_spatial(w);
   switch (w.kind) {
     case WitnessKind::Gap: return c.name + " gap <= 0";
     case WitnessKind::HeelForce: return c.name + " F_R < 0";
@@ -36,7 +40,7 @@ std::string ContactSimulator::describe(const Witness& w) const {
       const std::string who = c.kind != ContactKind::Sole ? c.name : c.name + (w.offset == c.heel ? " heel" : " toe");
       return who + " reaches the ground region at x = " + std::to_string(w.edge);
     }
-    case WitnessKind::Turnover: break;
+    default: break;
   }
   return "?";
 }
@@ -49,6 +53,10 @@ void ContactSimulator::rebuild_witnesses() {
 std::vector<Witness> ContactSimulator::make_witnesses(const ContactModes& modes) const {
   std::vector<Witness> witnesses;
   for (const Family& family : families_) {
+    if (family.spatial) {
+      add_spatial_witnesses(family, modes, witnesses);
+      continue;
+    }
     // Points in the air: their height. A foot in the air watches heel and toe; a foot on one end, the other end.
     std::vector<int> points, members;
     if (family.point >= 0) {
@@ -110,6 +118,10 @@ void ContactSimulator::witness_values(const std::vector<Witness>& witnesses, con
                                       double* g) const {
   for (std::size_t i = 0; i < witnesses.size(); ++i) {
     const Witness& w = witnesses[i];
+    if (w.kind != WitnessKind::Turnover && contacts_[w.index].spatial()) {
+      g[i] = spatial_witness_value(w, modes);
+      continue;
+    }
     switch (w.kind) {
       case WitnessKind::Gap: g[i] = contact_kinematics(model_, *data_, contacts_[w.index], ground_).gap; break;
       case WitnessKind::HeelForce: g[i] = dynamics_->force(w.index).heel; break;
@@ -129,6 +141,7 @@ void ContactSimulator::witness_values(const std::vector<Witness>& witnesses, con
         g[i] = point_gap(*data_, p.body, p.point, ground_);
         break;
       }
+      default: break;   // spatial kinds: above
     }
   }
 }

@@ -3,22 +3,32 @@
 // set, a ground, the points whose touching the ground is a turnover, and a Controller (controller.hpp); names such
 // as a paper's phase labels are rendered by whoever reads its typed events (scenarios/walker.hpp for seed 001).
 //
-// State x = (q, v), 2 nv values, over the whole robot (no coordinate appears or disappears: contacts add constraint
-// rows). The discrete state is plain data: the ContactModes of the set, and the controller's own state behind its
-// hooks. The contacts are grouped in feet: a sole with its heel and toe points, or a lone point.
+// State x = (q, v), nq + nv values, over the whole robot (no coordinate appears or disappears: contacts add
+// constraint rows); on a fixed or planar base nq = nv and q̇ = v, on a 3-D floating base q holds the base position
+// and unit quaternion and q̇ = configuration_rate(q, v) (the quaternion is put back on the unit sphere by project()
+// and at every reset, the passage steps move q by integrate()). The discrete state is plain data: the ContactModes
+// of the set, and the controller's own state behind its hooks. The contacts are grouped in feet: a sole with its
+// heel and toe points; a spatial sole with its corners and edges (the contact set's group); or a lone point.
 //
 // Right-hand side: τ from the controller, which sees the contacts committed at the last event, then q̈ from the
-// bordered KKT system of seed 001 Eq. 13/17 (ConstrainedDynamics) with Baumgarte drift control. It tests no
-// threshold and does not allocate.
+// bordered KKT system of seed 001 Eq. 13/17 (ConstrainedDynamics) with Baumgarte drift control; a sliding spatial
+// contact's friction −K f_n û takes û from its slip velocity at the state (it turns as the slip turns; the
+// committed mode keeps the direction of the last event: src/hybrid/slip_direction.hpp). It tests no threshold and
+// does not allocate.
 //
 // Witnesses of a mode (contact_witness.hpp), generated from the modes, each > 0 while the mode holds (Falling):
 //   a point in the air: its gap (a foot in the air watches heel and toe; a foot on one end, the other end);
 //   an active sole: its heel and toe forces F_R, F_F (Eq. 19); an active point: its normal force;
 //   a sticking contact: its friction margin K λ_n − |λ_t|; a sliding one: its slip speed s ẋ, and the distance to
 //   the next ground region it slides toward (a sole: of its heel and of its toe, whose grounds set its friction);
-//   a turnover point: its height.
+//   a turnover point: its height above the ground plane under it.
+// Spatial feet: a sole in the air watches its corners' gaps (on an edge or a corner: those it does not hold); an
+// active spatial sole or line its lift f_n, its centre of pressure against each edge (each end), its friction
+// margin and spin bound (sticking) or its slip v_t · û₀ and slip turn (sliding), and its region's boundaries in x;
+// an active spatial point its lift and friction margin, or slip and slip turn.
 // Resets (reset(), contact_reset.cpp; docs/hybrid.md, "Resets"): the root state onto the old mode's constraints; a
-// turnover stops the run; a region edge alone changes no mode; closing contacts go through the impact map (Eq.
+// turnover stops the run; a region edge or a slip turn alone changes no mode (a turn re-anchors û₀ and calls the
+// controller's hook); closing contacts go through the impact map (Eq.
 // 20–24) or land at rest; the modes of the touching contacts are the first admissible assignment of the
 // complementarity core whose witnesses hold under the look-ahead (witness_probe.hpp); where none holds, Painlevé's
 // rule steps through the instant by Moreau's time-stepping (ResetOutcome::time_advanced); then the controller's
@@ -85,8 +95,8 @@ struct ContactSample {
 
 class ContactSimulator : public HybridSystem {
  public:
-  // The model, contacts and controller must outlive the simulator. The model must have nq = nv (a fixed or planar
-  // base: the 3-D floating base is not simulated yet); throws ModelError otherwise.
+  // The model, contacts and controller must outlive the simulator. Any base: fixed, planar (nq = nv, q̇ = v) or a
+  // 3-D floating base (q holds its position and unit quaternion, q̇ = configuration_rate(q, v)).
   ContactSimulator(const Model& model, const ContactSet& contacts, const Ground& ground,
                    std::vector<TurnoverPoint> turnover, Controller& controller,
                    const ContactSimulatorOptions& options);
@@ -98,7 +108,7 @@ class ContactSimulator : public HybridSystem {
   std::vector<double> start(double t, const VectorX& q, const VectorX& v, const ContactModes& proposed);
 
   // HybridSystem.
-  int state_size() const override { return 2 * nv_; }
+  int state_size() const override { return nq_ + nv_; }
   std::string mode_name() const override { return contacts_.describe(modes_); }
   void derivative(double t, const double* x, double* xdot) override;
   int guard_count() const override { return static_cast<int>(witnesses_.size()); }
@@ -137,10 +147,13 @@ class ContactSimulator : public HybridSystem {
   struct Family {
     int sole = -1, heel = -1, toe = -1;
     int point = -1;
+    bool spatial = false;   // a spatial sole (with its corners and edges: the contact set's group) or point
   };
 
   void load_state(const double* x);
   void store_state(double* x) const;
+  // q ← q ⊕ h v (the passage steps): q += h v on a fixed or planar base, integrate() on a floating one.
+  void advance_configuration(double h);
   ContactSensors sensors() const { return {contacts_, sensed_}; }
   // τ and the KKT solve at (t, x) for `modes` (data then holds kinematics at (q, v)); the controller sees the
   // committed contacts. Changes no mode: the workspaces only.
@@ -155,6 +168,23 @@ class ContactSimulator : public HybridSystem {
   void add_region_edges(int c, const ContactState& state, std::vector<Witness>& witnesses) const;
   double scale_of(const Witness& witness) const { return witness.is_force() ? force_scale_ : 1.0; }
   void witness_values(const std::vector<Witness>& witnesses, const ContactModes& modes, double* g) const;
+  // Spatial contacts' witnesses (spatial_witnesses.cpp): a foot's (the gaps of its corners not held; the active
+  // member's force, centre-of-pressure, friction, spin or slip witnesses), their values and names.
+  void add_spatial_witnesses(const Family& family, const ContactModes& modes, std::vector<Witness>& witnesses) const;
+  void add_active_spatial_witnesses(int c, const ContactState& state, std::vector<Witness>& witnesses) const;
+  double spatial_witness_value(const Witness& witness, const ContactModes& modes) const;
+  std::string describe_spatial(const Witness& witness) const;
+  // The touching members of a spatial foot (its active member, its corners at the ground: candidate_groups closes
+  // them into edges and the sole).
+  void add_touching_spatial(const Family& family, const ContactModes& modes, const std::vector<int>& closing,
+                            std::vector<int>& touching) const;
+  // Sliding in 3-D (spatial_witnesses.cpp): `modes` with each sliding spatial contact's û turned to the slip
+  // direction at the state of data_ (solve_modes_; no allocation), and the re-anchoring of a turned slip.
+  const ContactModes& with_current_slip(const ContactModes& modes);
+  void reanchor_slip(int contact);
+  // After a projection onto `modes` at a reset: the leftover slip of each spatial contact that starts sliding from
+  // rest projected away (slip_direction.hpp, kSlipOnsetSpeed).
+  void settle_slip_onsets(const ContactModes& modes, Eigen::Ref<VectorX> q, Eigen::Ref<VectorX> v);
   void rebuild_witnesses();
   // Contacts of the feet that touch the ground at the current data (the `closing` points whose gap witness fired
   // count whatever their velocity).
@@ -181,16 +211,20 @@ class ContactSimulator : public HybridSystem {
   std::unique_ptr<ConstrainedDynamics> dynamics_;
   std::unique_ptr<ImpactMap> impact_;
   std::vector<Family> families_;
-  int nv_ = 0;
+  int nq_ = 0, nv_ = 0;
+  bool floating_ = false;   // a 3-D floating base: q̇ = configuration_rate(q, v), the quaternion kept unit
 
   // The discrete state and what the controller's sensors report: the contacts committed at the last event.
   ContactModes modes_;
   ContactModes sensed_;
+  ContactModes solve_modes_;   // workspace of with_current_slip (one state per contact)
+  bool spatial_sliding_possible_ = false;   // the set has spatial contacts
   std::vector<Witness> witnesses_;
 
   // Workspaces (sized once), and the last solve of solve_once: its (t, x), whether its results and kinematics are
   // still current (cleared by reset, project and start; the kinematics also by sample).
   VectorX q_, v_, tau_;
+  mutable VectorX rate_;   // q̇ (nq): the floating base's configuration rate
   double solved_t_ = 0.0;
   std::vector<double> solved_x_;
   bool solved_ = false, solved_kinematics_ = false;
