@@ -40,6 +40,9 @@ if(HEELTOE_PYTHON)
     message(FATAL_ERROR "HEELTOE_PYTHON=${HEELTOE_PYTHON} cannot find example-robot-data's robots: ${oracle_err}"
       "Make the environment with tools/python_env.sh, or configure with -DHEELTOE_PYTHON= to turn the oracle off.")
   endif()
+  # The 3-D simulator's Talos tests (tests/test_talos_simulation.cpp) read its URDF from the same environment.
+  target_compile_definitions(heeltoe_tests PRIVATE
+    HEELTOE_TALOS_URDF="${oracle_robots}/talos_data/robots/talos_full_v2.urdf")
   set(oracle_out ${CMAKE_CURRENT_BINARY_DIR}/oracle)
   file(MAKE_DIRECTORY ${oracle_out})
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/oracle/robots.txt oracle_lines)
