@@ -16,12 +16,13 @@ ModeSelection ContactSimulator::select_modes(double t, const ContactModes& propo
                                              const std::vector<int>& candidates) {
   ModeSelectionOptions options;
   options.drift = options_.drift;
-  // At an event root, forces, slip velocities and accelerations are off by the root's time tolerance (1e-9 s) times
-  // their rates (~1e5 N/s, ~10 m/s², ~1e3 m/s³): slacks of that size, far below anything physical. The force slack
-  // equals the force witnesses' dead band (guard_scale), so that a contact admitted here does not fire at once.
-  options.force_tolerance = 1e-9 * force_scale_;
-  options.velocity_tolerance = 1e-8;
-  options.acceleration_tolerance = 1e-6;
+  // At an event root, forces, slip velocities and accelerations are off by the root's time tolerance times their
+  // rates: the policy's slacks (event_tolerances.hpp), far below anything physical. The force slack equals the force
+  // witnesses' dead band (guard_scale) with the default tolerances, so that a contact admitted here does not fire at
+  // once.
+  options.force_tolerance = tolerances_.force;
+  options.velocity_tolerance = tolerances_.velocity;
+  options.acceleration_tolerance = tolerances_.acceleration;
   const VectorX q = q_, v = v_;
   // The controller's torque is the same for every trial: it sees the contacts committed at the last event.
   const ModeTorque torque = [&](const ContactModes&, Eigen::Ref<VectorX> tau) {
@@ -167,7 +168,7 @@ int ContactSimulator::pass_through(double& t, const ContactModes& proposed, Cont
     for (int c = 0; c < contacts_.size(); ++c) {
       if (contacts_[c].kind != ContactKind::Point) continue;
       const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[c], ground_);
-      if (k.gap + h * std::min(k.normal_velocity, 0.0) <= kTouchGap) closing.push_back(c);
+      if (k.gap + h * std::min(k.normal_velocity, 0.0) <= tolerances_.touch_gap) closing.push_back(c);
     }
     modes = impact_->apply(*data_, q_, v_, modes, closing, ground_).modes;
     q_ += h * v_;   // fixed or planar base: q̇ = v
@@ -228,7 +229,7 @@ ResetOutcome ContactSimulator::pass_accumulation(double t, double* x) {
 
 int ContactSimulator::choose_after_event(double& t, const std::vector<int>& closing) {
   // Closing contacts: the impact map, releasing contacts that would pull (Eq. 20–24). A closing point that arrives
-  // slower than kTouchVelocity (the root of a gap that closes at second order, or a separation of rounding size
+  // slower than the touch velocity (the root of a gap that closes at second order, or a separation of rounding size
   // after an earlier release) lands at rest: its normal velocity is projected to zero and the mode choice decides at
   // acceleration level whether it pushes or leaves. An impact map there would release it at its own tiny
   // separating velocity and the gap would close again at once.
@@ -236,7 +237,7 @@ int ContactSimulator::choose_after_event(double& t, const std::vector<int>& clos
   bool approaching = false;
   forward_kinematics(model_, *data_, q_, v_);
   for (int c : closing)
-    if (contact_kinematics(model_, *data_, contacts_[c], ground_).normal_velocity < -kTouchVelocity)
+    if (contact_kinematics(model_, *data_, contacts_[c], ground_).normal_velocity < -tolerances_.touch_velocity)
       approaching = true;
   if (approaching) {
     // The landing's impact: plastic with Coulomb friction, or seed 001's Eq. 23 read literally (frictionless,

@@ -20,6 +20,8 @@ ContactSimulatorOptions ContactSimulatorOptions::from(const IntegratorOptions& i
   ContactSimulatorOptions o;
   o.drift = drift;
   o.frictionless_impact = frictionless_impact;
+  o.event_time_tolerance = integrator.event_time_tolerance;
+  o.zeno_window = integrator.zeno_window;
   o.guard_zero_tolerance = integrator.guard_zero_tolerance;
   o.guard_probe_time = integrator.guard_probe_time;
   o.passage_step = integrator.passage_step;
@@ -54,8 +56,9 @@ ContactSimulator::ContactSimulator(const Model& model, const ContactSet& contact
   tau_ = VectorX::Zero(nv_);
   solved_x_.assign(2 * nv_, 0.0);
   probe_ = WitnessProbe(2 * nv_);
-  // 1e-6 of the weight per 1e-9 of the integrator's tolerance.
-  force_scale_ = 1e3 * model.total_mass() * model.gravity().norm();
+  // Every slack and threshold of the events, from the event time tolerance (event_tolerances.hpp).
+  tolerances_ = EventTolerances::derive(options.event_time_tolerance, options.zeno_window,
+                                        model.total_mass() * model.gravity().norm());
   modes_ = sensed_ = contacts.all_off();
 }
 
@@ -143,7 +146,7 @@ std::vector<int> ContactSimulator::touching_contacts(const ContactModes& modes, 
   auto touches = [&](int point) {
     const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[point], ground_);
     const bool closed = std::find(closing.begin(), closing.end(), point) != closing.end();
-    return k.gap <= kTouchGap && (closed || std::abs(k.normal_velocity) <= kTouchVelocity);
+    return k.gap <= tolerances_.touch_gap && (closed || std::abs(k.normal_velocity) <= tolerances_.touch_velocity);
   };
   std::vector<int> touching;
   for (const Family& f : families_) {

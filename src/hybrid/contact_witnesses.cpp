@@ -91,9 +91,10 @@ void ContactSimulator::add_region_edges(int c, const ContactState& state, std::v
   const double ends[2] = {contacts_[c].heel, contacts_[c].toe};
   for (int e = 0; e < (sole ? 2 : 1); ++e) {
     const double offset = sole ? ends[e] : 0.0;
-    // (Looked up a micrometre ahead: a point that has just reached an edge belongs to the region beyond it.)
+    // (Looked up the policy's gap slack ahead: a point at an edge, to the event's tolerance, belongs to the region
+    // beyond it.)
     const double x_end = k.position.x() + offset;
-    const int region = ground_.region_index(x_end + 1e-6 * state.slip_direction);
+    const int region = ground_.region_index(x_end + tolerances_.gap * state.slip_direction);
     const int next = region + state.slip_direction;
     if (next < 0 || next >= ground_.nregions()) continue;
     const double edge = ground_.region(state.slip_direction > 0 ? next : region).x_begin;

@@ -36,6 +36,7 @@
 #include "heeltoe/contact/projection.hpp"
 #include "heeltoe/hybrid/contact_witness.hpp"
 #include "heeltoe/hybrid/controller.hpp"
+#include "heeltoe/hybrid/event_tolerances.hpp"
 #include "heeltoe/hybrid/hybrid_system.hpp"
 #include "heeltoe/hybrid/integrator.hpp"
 #include "heeltoe/hybrid/witness_probe.hpp"
@@ -52,8 +53,11 @@ struct TurnoverPoint {
 struct ContactSimulatorOptions {
   DriftControl drift;                  // Baumgarte gains of the constraint rows
   bool frictionless_impact = false;    // landings by seed 001's Eq. 23 as printed (no friction impulse)
-  // From the integrator's options (IntegratorOptions): the witnesses' dead band after a reset, the look-ahead's
-  // length, and Painlevé's rule's step and longest passage.
+  // From the integrator's options (IntegratorOptions): the event time tolerance and the Zeno window (the tolerance
+  // policy's inputs, event_tolerances.hpp), the witnesses' dead band after a reset, the look-ahead's length, and
+  // Painlevé's rule's step and longest passage.
+  double event_time_tolerance = 1e-9;
+  double zeno_window = 1e-3;
   double guard_zero_tolerance = 1e-9;
   double guard_probe_time = 1e-5;
   double passage_step = 1e-4;
@@ -103,8 +107,8 @@ class ContactSimulator : public HybridSystem {
   void derivative(double t, const double* x, double* xdot) override;
   int guard_count() const override { return static_cast<int>(witnesses_.size()); }
   std::string guard_name(int guard) const override { return describe(witnesses_.at(guard)); }
-  // Force witnesses have a dead band of 1e-6 of the robot's weight (with the default tolerance 1e-9): an event root
-  // is located to 1e-9 s, where forces change at up to ~1e5 N/s.
+  // Force witnesses are scaled by the policy's force rate (1e3 weights per second): with the default tolerance 1e-9
+  // their dead band is 1e-6 of the robot's weight (event_tolerances.hpp).
   double guard_scale(int guard) const override { return scale_of(witnesses_.at(guard)); }
   void guards(double t, const double* x, double* g) override;
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
@@ -129,10 +133,6 @@ class ContactSimulator : public HybridSystem {
   long passages() const { return passages_; }        // instants stepped through by Painlevé's rule
 
  private:
-  // Contact points closer to the ground than kTouchGap (m), and moving along its normal slower than kTouchVelocity
-  // (m/s), touch it (a point that separates is leaving; one that approaches is an impact, by its gap witness).
-  static constexpr double kTouchGap = 1e-8;
-  static constexpr double kTouchVelocity = 1e-5;
   // A foot: a sole with its heel and toe points, or a lone point.
   struct Family {
     int sole = -1, heel = -1, toe = -1;
@@ -153,7 +153,7 @@ class ContactSimulator : public HybridSystem {
   // Witnesses (contact_witnesses.cpp).
   std::vector<Witness> make_witnesses(const ContactModes& modes) const;
   void add_region_edges(int c, const ContactState& state, std::vector<Witness>& witnesses) const;
-  double scale_of(const Witness& witness) const { return witness.is_force() ? force_scale_ : 1.0; }
+  double scale_of(const Witness& witness) const { return witness.is_force() ? tolerances_.force_rate : 1.0; }
   void witness_values(const std::vector<Witness>& witnesses, const ContactModes& modes, double* g) const;
   void rebuild_witnesses();
   // Contacts of the feet that touch the ground at the current data (the `closing` points whose gap witness fired
@@ -194,7 +194,10 @@ class ContactSimulator : public HybridSystem {
   double solved_t_ = 0.0;
   std::vector<double> solved_x_;
   bool solved_ = false, solved_kinematics_ = false;
-  double force_scale_ = 1.0;
+  // The slacks and thresholds of every event (event_tolerances.hpp). Contact points closer to the ground than
+  // touch_gap, and moving along its normal slower than touch_velocity, touch it (a point that separates is leaving;
+  // one that approaches is an impact, by its gap witness).
+  EventTolerances tolerances_;
   long solves_ = 0;
   long passages_ = 0;
   WitnessProbe probe_{1};
