@@ -6,8 +6,12 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "heeltoe/io/text_file.hpp"
+#include "heeltoe/io/urdf_visuals.hpp"
 #include "test_models.hpp"
 
 using namespace heeltoe;
@@ -115,6 +119,40 @@ TEST_CASE("elements nested deeper than any URDF are refused before the recursive
   for (int i = 0; i < 100000; ++i) xml += "<a>";
   CHECK_THROWS_WITH(load_urdf_string(xml, Base::Fixed, "deep.urdf"),
                     Contains("deep.urdf") && Contains("nests elements more than 200 deep"));
+  // The visual geometry reader (heeltoe view) parses through the same checks.
+  CHECK_THROWS_WITH(read_urdf_drawing(xml, "deep.urdf"),
+                    Contains("deep.urdf") && Contains("nests elements more than 200 deep"));
+  CHECK_THROWS_WITH(read_urdf_drawing("robot: {links: 3}", "robot.yaml"),
+                    Contains("robot.yaml") && Contains("is not XML"));
+}
+
+TEST_CASE("URDF parses in several threads keep their own urdfdom messages", "[urdf]") {
+  // urdfdom reports through one process-wide handler: the model loader and the visual geometry reader swap it under
+  // one lock, so that a broken file's message reaches its own exception while other threads parse.
+  const std::string broken = "<robot name='broken'><link name='a'><inertial><mass value='heavy'/></inertial></link></robot>";
+  const std::string fine = two_links("");
+  std::vector<std::string> messages(4);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int i = 0; i < 50; ++i) {
+        if (k % 2 == 1) {
+          (void)read_urdf_drawing(fine, "fine.urdf");
+          continue;
+        }
+        try {
+          load_urdf_string(broken, Base::Fixed, "broken" + std::to_string(k) + ".urdf");
+        } catch (const ModelError& e) {
+          if (i == 0 || messages[k] == e.what()) messages[k] = e.what();
+          else messages[k] = "changed: " + std::string(e.what());
+        }
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (int k : {0, 2}) {
+    CHECK_THAT(messages[k], Contains("broken" + std::to_string(k) + ".urdf") && Contains("mass"));
+    CHECK_THAT(messages[k], !Contains("changed"));
+  }
 }
 
 TEST_CASE("inertia checks tolerate rounding relative to the link's size, and refuse real errors", "[urdf]") {

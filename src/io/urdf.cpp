@@ -1,47 +1,23 @@
 // URDF loader: urdfdom parses, heeltoe walks the link tree depth-first and feeds ModelBuilder.
 #include "heeltoe/io/urdf.hpp"
 
-#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <map>
-#include <mutex>
 
 #include "heeltoe/io/text_file.hpp"
 #include "heeltoe/model/builder.hpp"
-#include "xml_check.hpp"
+#include "urdf_document.hpp"
 
 namespace heeltoe {
 
 namespace {
 
-// Collects urdfdom's error messages (sent through console_bridge) so that they end up in our exception.
-class CapturedLog : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
-      if (!messages.empty()) messages += "; ";
-      messages += text;
-    }
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
-      if (!errors.empty()) errors += "; ";
-      errors += text;
-    }
-  }
-  std::string messages;  // warnings and errors
-  std::string errors;    // errors only
-};
-
-Transform to_transform(const urdf::Pose& pose) {
-  const Quaternion quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-  return Transform(quat.normalized().toRotationMatrix(), Vector3(pose.position.x, pose.position.y, pose.position.z));
-}
-
 // A link's inertia in its own frame: the inertial origin gives the centre of mass and the tensor's axes.
 Inertia link_inertia(const urdf::Link& link) {
   if (!link.inertial) return Inertia();
   const urdf::Inertial& in = *link.inertial;
-  const Transform origin = to_transform(in.origin);
+  const Transform origin = detail::to_transform(in.origin);
   Matrix3 tensor;
   tensor << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   return Inertia(in.mass, origin.translation, origin.rotation * tensor * origin.rotation.transpose());
@@ -124,7 +100,7 @@ class UrdfTreeWalker {
       fail("link '" + child->name + "' is the child of more than one joint (joint '" + joint.name +
            "' closes a loop): a URDF must be a tree");
     check_mimic(joint);
-    const Transform placement = parent.placement * to_transform(joint.parent_to_joint_origin_transform);
+    const Transform placement = parent.placement * detail::to_transform(joint.parent_to_joint_origin_transform);
     try {
       add(joint, *child, parent.body, placement);
     } catch (const ModelError& e) {
@@ -215,63 +191,21 @@ std::string unknown_joint_types(const std::string& xml) {
   return found;
 }
 
-// urdfdom links own their children through shared pointers (parents are weak): joints that form a loop make a
-// cycle of owners that would never be freed. Cut every link's child lists when we are done with the document.
-class ReleaseLinks {
- public:
-  explicit ReleaseLinks(urdf::ModelInterface& urdf) : urdf_(urdf) {}
-  ~ReleaseLinks() {
-    for (auto& entry : urdf_.links_) {
-      entry.second->child_links.clear();
-      entry.second->child_joints.clear();
-    }
-  }
-  ReleaseLinks(const ReleaseLinks&) = delete;
-  ReleaseLinks& operator=(const ReleaseLinks&) = delete;
-
- private:
-  urdf::ModelInterface& urdf_;
-};
-
-std::mutex& log_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 }  // namespace
 
 Model load_urdf_string(const std::string& xml, Base base, const std::string& source, const UrdfOptions& options,
                        UrdfReport* report) {
-  // Texts urdfdom would call "Error document empty." or parse by deep recursion.
-  const std::string problem = detail::xml_problem(xml);
-  if (!problem.empty()) throw ModelError("URDF '" + source + "': " + problem);
-  urdf::ModelInterfaceSharedPtr urdf;
-  std::string log, errors;
-  {
-    // urdfdom reports through a process-wide console_bridge handler: capture it for the duration of the parse.
-    std::lock_guard<std::mutex> lock(log_mutex());
-    CapturedLog capture;
-    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
-    console_bridge::useOutputHandler(&capture);
-    try {
-      urdf = urdf::parseURDF(xml);
-    } catch (...) {
-      console_bridge::useOutputHandler(previous);
-      throw;
-    }
-    console_bridge::useOutputHandler(previous);
-    log = capture.messages;
-    errors = capture.errors;
-  }
+  const detail::UrdfDocument document(xml, source);
+  const urdf::ModelInterfaceSharedPtr& urdf = document.model;
   // urdfdom 3.0 reports some broken elements (a <mass> that is not a number) as errors yet returns a model with
   // them dropped: treat every reported error as a failure rather than load a link without its mass.
-  if (urdf && !errors.empty()) throw ModelError("URDF '" + source + "': " + errors);
+  if (urdf && !document.errors.empty()) throw ModelError("URDF '" + source + "': " + document.errors);
   if (!urdf) {
     const std::string unknown = unknown_joint_types(xml);
     throw ModelError("URDF '" + source + "': " +
-                     (!unknown.empty() ? unknown : "failed to parse" + (log.empty() ? std::string() : ": " + log)));
+                     (!unknown.empty() ? unknown
+                                       : "failed to parse" + (document.log.empty() ? std::string() : ": " + document.log)));
   }
-  const ReleaseLinks release(*urdf);
   if (report) *report = UrdfReport();
   return UrdfTreeWalker(*urdf, source, base, options, report).build();
 }

@@ -1,42 +1,14 @@
 // A URDF's visual geometry (urdf_visuals.hpp), read by urdfdom.
 #include "heeltoe/io/urdf_visuals.hpp"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include "heeltoe/core/error.hpp"
+#include "urdf_document.hpp"
 
 namespace heeltoe {
 
-namespace {
-
-// urdfdom's messages are not ours to print: the model loader has already reported the file's problems.
-class Silence : public console_bridge::OutputHandler {
- public:
-  void log(const std::string&, console_bridge::LogLevel, const char*, int) override {}
-};
-
-Transform to_transform(const urdf::Pose& pose) {
-  const Quaternion quat(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-  return Transform(quat.normalized().toRotationMatrix(), Vector3(pose.position.x, pose.position.y, pose.position.z));
-}
-
-}  // namespace
-
 UrdfDrawing read_urdf_drawing(const std::string& xml, const std::string& source) {
-  urdf::ModelInterfaceSharedPtr urdf;
-  {
-    Silence silence;
-    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
-    console_bridge::useOutputHandler(&silence);
-    try {
-      urdf = urdf::parseURDF(xml);
-    } catch (...) {
-      console_bridge::useOutputHandler(previous);
-      throw;
-    }
-    console_bridge::useOutputHandler(previous);
-  }
+  const detail::UrdfDocument document(xml, source);
+  const urdf::ModelInterfaceSharedPtr& urdf = document.model;
   if (!urdf) throw ModelError("URDF '" + source + "': failed to parse its visual geometry");
   UrdfDrawing drawing;
   std::vector<UrdfVisual>& out = drawing.visuals;
@@ -48,7 +20,7 @@ UrdfDrawing read_urdf_drawing(const std::string& xml, const std::string& source)
       if (!v || !v->geometry) continue;
       UrdfVisual visual;
       visual.link = link->name;
-      visual.origin = to_transform(v->origin);
+      visual.origin = detail::to_transform(v->origin);
       switch (v->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& box = static_cast<const urdf::Box&>(*v->geometry);
