@@ -572,3 +572,24 @@ TEST_CASE("steps and sample intervals that cannot advance time are refused, not 
   o.fixed_step = 1e-3;
   CHECK(heeltoe::simulate(ball, 0.0, {0.1, 0.0}, 0.01, o).reason == StopReason::EndTime);
 }
+
+TEST_CASE("a caller's interrupt stops the run where it is polled, with its reason", "[hybrid]") {
+  // The ball bounces (restitution 1) for 10 s; the caller asks to stop at its 50th poll.
+  for (IntegratorKind kind : {IntegratorKind::Cvode, IntegratorKind::FixedStep}) {
+    Ball ball(1.0);
+    IntegratorOptions o = precise(kind);
+    o.sample_interval = 0.01;
+    int polls = 0;
+    o.interrupt = [&polls]() { return ++polls >= 50; };
+    const SimulationResult r = heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 10.0, o);
+    CHECK(r.reason == StopReason::Interrupted);
+    CHECK(polls == 50);
+    CHECK(r.time > 0.0);
+    CHECK(r.time < 10.0);
+    CHECK(r.message.find("interrupted at") == 0);
+    CHECK(r.state.size() == 2);
+    // Not asked: the same run reaches its end.
+    o.interrupt = [] { return false; };
+    CHECK(heeltoe::simulate(ball, 0.0, {1.0, 0.0}, 10.0, o).reason == StopReason::EndTime);
+  }
+}

@@ -1,4 +1,5 @@
 // Walking scenarios (files, text) and runs: run_walk with the samples kept in memory as NumPy arrays.
+#include <chrono>
 #include <optional>
 
 #include <nanobind/stl/function.h>
@@ -30,6 +31,36 @@ struct WalkRun {
   long controller_calls = 0;               // calls of a Python controller (torque and hooks)
 };
 
+// Ctrl-C while a run is in C++: about every 50 ms of wall time the run takes the GIL and lets Python run its signal
+// handlers. One that raises (KeyboardInterrupt) stops the run (StopReason::Interrupted: nothing is written), and its
+// exception is raised again once run_walk has returned and the GIL is back.
+class SignalCheck {
+ public:
+  bool operator()() {
+    if (raised_) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_) return false;
+    next_ = now + std::chrono::milliseconds(50);
+    nb::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() == 0) return false;
+    PyErr_Fetch(&type_, &value_, &traceback_);
+    raised_ = true;
+    return true;
+  }
+  // With the GIL held: the handler's exception, raised as a Python exception, if one stopped the run.
+  void raise_if_raised() {
+    if (!raised_) return;
+    raised_ = false;
+    PyErr_Restore(type_, value_, traceback_);
+    throw nb::python_error();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point next_ = std::chrono::steady_clock::now();
+  bool raised_ = false;
+  PyObject *type_ = nullptr, *value_ = nullptr, *traceback_ = nullptr;
+};
+
 // A scenario read from text with the file reader (the same messages); a relative [robot] urdf is taken relative to
 // `folder` when one is given, as load_walk_scenario takes it relative to the file's folder.
 WalkScenario scenario_from_text(const std::string& text, const std::string& source, const std::string& folder) {
@@ -54,6 +85,8 @@ WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::fu
       progress(line);
     };
   if (user) options.controller = &*user;
+  SignalCheck signals;
+  options.interrupt = [&signals]() { return signals(); };
   try {
     nb::gil_scoped_release release;
     out.result = run_walk(scenario, options);
@@ -61,6 +94,7 @@ WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::fu
     if (user) user->raise_if_failed();   // what the controller raised, rather than the run's report of it
     throw;
   }
+  signals.raise_if_raised();
   if (user) {
     user->raise_if_failed();
     out.controller_calls = user->calls();

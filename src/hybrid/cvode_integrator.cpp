@@ -177,6 +177,7 @@ SimulationResult simulate_cvode(HybridSystem& system, double t0, const std::vect
   long sample_index = 1;
   auto next_sample_time = [&]() { return interval > 0.0 ? std::min(t0 + sample_index * interval, t_end) : t_end; };
   while (t < t_end) {
+    if (events.interrupted(t)) return finish(t);
     const double t_out = next_sample_time();
     double t_reached = t;
     const int flag = CVode(s.memory, t_out, s.y, &t_reached, CV_NORMAL);

@@ -34,6 +34,7 @@ const char* to_string(StopReason reason) {
     case StopReason::InconsistentReset: return "inconsistent reset";
     case StopReason::SystemError: return "system error";
     case StopReason::IntegratorFailure: return "integrator failure";
+    case StopReason::Interrupted: return "interrupted";
   }
   return "?";
 }
@@ -98,6 +99,12 @@ void EventHandling::stop(StopReason reason, double t, const std::string& message
   result_.reason = reason;
   result_.time = t;
   result_.message = std::string(to_string(reason)) + " at " + format_time(t) + (message.empty() ? "" : ": " + message);
+}
+
+bool EventHandling::interrupted(double t) {
+  if (!options_.interrupt || !options_.interrupt()) return false;
+  stop(StopReason::Interrupted, t, "the caller asked to stop");
+  return true;
 }
 
 void EventHandling::sample(double t, const std::vector<double>& x, SampleKind kind) const {

@@ -60,6 +60,8 @@ class EventHandling {
 
   // Marks the run stopped for `reason` at t with a message.
   void stop(StopReason reason, double t, const std::string& message);
+  // Whether the caller's IntegratorOptions::interrupt asks to stop at t (then the run is stopped as Interrupted).
+  bool interrupted(double t);
 
   void sample(double t, const std::vector<double>& x, SampleKind kind) const;
   // The run's result, ended at t in state x: the end time as the reason unless something stopped it before, and

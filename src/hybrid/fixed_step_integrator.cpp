@@ -126,6 +126,7 @@ SimulationResult simulate_fixed_step(HybridSystem& system, double t0, const std:
   bool guards_stale = true;
   try {
     while (t < t_stop) {
+      if (events.interrupted(t)) return finish(t);
       // The next point of the grid t0 + k h, never closer than h/100 (after an event), clipped to t_end.
       double t_next = t0 + grid_index * h;
       while (t_next - t < 0.01 * h) t_next = t0 + (++grid_index) * h;

@@ -122,6 +122,7 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
     if (states) write_state_row(*states, walker, s);
     report_progress(t);
   };
+  integrator.interrupt = options.interrupt;
   integrator.on_event = [&](const Event& e) {
     run.phases.push_back(walker.phase());
     report_progress(e.time);

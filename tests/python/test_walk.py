@@ -88,3 +88,28 @@ def test_a_failed_run_reports_its_reason_and_raises_nothing():
     run = ht.run_walk(scenario)
     assert not run.succeeded and run.stop_reason == "too many events", run.message
     assert len(run.events) <= 3
+
+
+def test_ctrl_c_stops_a_run_inside_cpp_and_writes_nothing(tmp_path, monkeypatch):
+    # SIGINT arrives 0.1 s into the feedback run (about 0.45 s in C++): KeyboardInterrupt is raised within about 50 ms
+    # of wall time, not when the run would have ended, and the interrupted run leaves no file.
+    import _thread
+    import threading
+    import time
+
+    monkeypatch.chdir(tmp_path)
+    scenario = ht.load_scenario(repo_path("scenarios", "maeba_walk_feedback.scn"))
+    full_start = time.perf_counter()
+    ht.run_walk(scenario, record=False)
+    full = time.perf_counter() - full_start
+    timer = threading.Timer(0.1, _thread.interrupt_main)
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        ht.run_walk(scenario, write_files=True)
+    elapsed = time.perf_counter() - start
+    timer.join()
+    assert elapsed < 0.1 + 0.5 * (full - 0.1), (elapsed, full)
+    assert os.listdir(tmp_path) == []
+    # The next run is not disturbed.
+    assert ht.run_walk(scenario, record=False).succeeded

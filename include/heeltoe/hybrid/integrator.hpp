@@ -64,6 +64,7 @@ enum class StopReason {
   InconsistentReset,   // a guard stayed on its firing side after max_cascade resets at one instant
   SystemError,         // derivative(), guards(), reset() or project() threw heeltoe::Error
   IntegratorFailure,   // CVODE failed (step size too small, convergence failures, too much work)
+  Interrupted,         // IntegratorOptions::interrupt asked to stop (a user's Ctrl-C in a binding)
 };
 
 const char* to_string(StopReason reason);
@@ -112,6 +113,10 @@ struct IntegratorOptions {
   double sample_interval = 0.002;
   std::function<void(double t, const double* x, SampleKind kind)> on_sample;
   std::function<void(const Event& event)> on_event;
+  // Polled before every step of the fixed-step integrator and before every CVODE call (to the next sample time or
+  // event): returning true stops the run there (StopReason::Interrupted). For a caller that must stay responsive
+  // (the Python package checks for Ctrl-C here); it should be cheap, it is called thousands of times per second.
+  std::function<bool()> interrupt;
 };
 
 struct SimulationResult {

@@ -20,6 +20,9 @@ struct WalkRunOptions {
   std::function<void(const std::string& line)> progress;    // called about once per wall second (long runs)
   std::function<void(const WalkSample& sample)> on_sample;  // every sample (tests)
   Controller* controller = nullptr;   // a user's controller instead of the scenario's (it must outlive the run)
+  // Polled thousands of times per second (IntegratorOptions::interrupt): true stops the run as Interrupted, which
+  // writes nothing, like any failed run.
+  std::function<bool()> interrupt;
 };
 
 struct WalkRunResult {
