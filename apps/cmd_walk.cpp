@@ -156,8 +156,10 @@ void print_summary(const WalkScenario& scenario, const std::string& scenario_pat
   std::cout << "heel strikes (z6 <= 0): " << run.heel_strikes << ", stance changes: " << run.steps
             << ", events: " << run.events.size() << "\n";
   std::cout << "max |C(q)| = " << run.max_position_residual << ", max |J v| = " << run.max_velocity_residual << "\n";
-  std::cout << "wall time " << run.wall_seconds << " s, " << run.simulation.stats.steps << " steps, " << run.solves
-            << " KKT solves\n";
+  const IntegratorStats& stats = run.simulation.stats;
+  std::cout << "wall time " << run.wall_seconds << " s, " << stats.steps << " steps, " << run.solves
+            << " KKT solves (" << stats.rhs_evaluations << " right-hand sides, " << stats.jacobian_evaluations
+            << " Jacobians, " << stats.guard_evaluations << " guard evaluations)\n";
   if (run.passages > 0)
     std::cout << "instants with no consistent contact mode, stepped through by time-stepping (Painleve's rule): "
               << run.passages << "\n";
