@@ -26,6 +26,20 @@ from pinocchio_reference import Layout, draw_state, fail, fmt_all, close  # noqa
 FORMAT = "heeltoe-contact-oracle"
 
 
+def six_d_contacts(model, data, frame_ids):
+    """One RigidConstraintModel CONTACT_6D (LOCAL) per frame, their data, initialised for constraintDynamics."""
+    constraints = pin.StdVec_RigidConstraintModel()
+    for fid in frame_ids:
+        frame = model.frames[fid]
+        constraints.append(pin.RigidConstraintModel(pin.ContactType.CONTACT_6D, model, frame.parentJoint,
+                                                    frame.placement, pin.ReferenceFrame.LOCAL))
+    constraint_data = pin.StdVec_RigidConstraintData()
+    for c in constraints:
+        constraint_data.append(c.createData())
+    pin.initConstraintDynamics(model, data, constraints, constraint_data)
+    return constraints, constraint_data
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--urdf", required=True)
@@ -46,15 +60,7 @@ def main():
         if not model.existFrame(name):
             fail("no frame named %r" % name)
         ids.append(model.getFrameId(name))
-    constraints = pin.StdVec_RigidConstraintModel()
-    for fid in ids:
-        frame = model.frames[fid]
-        constraints.append(pin.RigidConstraintModel(pin.ContactType.CONTACT_6D, model, frame.parentJoint,
-                                                    frame.placement, pin.ReferenceFrame.LOCAL))
-    constraint_data = pin.StdVec_RigidConstraintData()
-    for c in constraints:
-        constraint_data.append(c.createData())
-    pin.initConstraintDynamics(model, data, constraints, constraint_data)
+    constraints, constraint_data = six_d_contacts(model, data, ids)
     exact = pin.ProximalSettings(1e-14, 0.0, 20)
     rng = np.random.default_rng(args.seed)
     lines = ["%s 1" % FORMAT, "nv %d" % model.nv, "coords %d %s" % (len(layout.names), " ".join(layout.names)),
