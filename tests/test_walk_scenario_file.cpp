@@ -159,3 +159,60 @@ TEST_CASE("walking scenario files: numbers that would hang, overflow or write wi
   CHECK(s.integrator.fixed_step == 1e-9);
   CHECK(s.end_time == 1e6);
 }
+
+TEST_CASE("walking scenario files: a floating base with spatial soles, points, an incline and a 3-D pose", "[io][scenarios]") {
+  using heeltoe::Vector3;
+  const std::string robot = "[robot]\nurdf = box.urdf\nbiped = no\nbase = floating\n";
+  const heeltoe::WalkScenario s = heeltoe::read_walk_scenario(heeltoe::KeyValueFile::parse(
+      robot +
+          "[contacts]\nsole = bottom bottom -0.25 0.25 -0.1 0.1\nsole_polygon = tri top 0 0 0.1 0 0 0.1\n"
+          "point = tip top\n[ground]\nfriction = 0.3\nincline = 20 90\n"
+          "[initial]\nbase = 1 2 3 10 20 30\nbase_rate = 0.1 0.2 0.3 40 50 60\n",
+      "box3d.scn"));
+  CHECK(s.base == heeltoe::Base::Floating);
+  REQUIRE(s.contacts.size() == 3);
+  CHECK(s.contacts[0].kind == heeltoe::ContactKind::Sole);
+  CHECK((s.contacts[0].heel == -0.25 && s.contacts[0].toe == 0.25));
+  CHECK((s.contacts[0].right == -0.1 && s.contacts[0].left == 0.1));
+  REQUIRE(s.contacts[1].polygon.size() == 3);
+  CHECK(s.contacts[1].polygon[1] == heeltoe::Vector2(0.1, 0.0));
+  CHECK(s.contacts[2].kind == heeltoe::ContactKind::Point);
+  // The incline rises 20° toward +y (heading 90°): its normal leans toward −y.
+  REQUIRE(s.ground.size() == 1);
+  const double d = M_PI / 180.0;
+  CHECK((s.ground[0].normal - Vector3(0.0, -std::sin(20 * d), std::cos(20 * d))).norm() < 1e-15);
+  CHECK(s.ground[0].friction == 0.3);
+  CHECK(s.base_position == Vector3(1, 2, 3));
+  CHECK((s.base_rpy - d * Vector3(10, 20, 30)).norm() < 1e-15);
+  CHECK(s.base_linear_rate == Vector3(0.1, 0.2, 0.3));
+  CHECK((s.base_angular_rate - d * Vector3(40, 50, 60)).norm() < 1e-15);
+
+  // Each mistake names its key.
+  const std::string box = robot + "[initial]\nbase = 0 0 0.1 0 0 0\n";
+  CHECK_THAT(error_of(robot + "[contacts]\nsole = bottom bottom -0.25 0.25\n[initial]\nbase = 0 0 0.1 0 0 0\n"),
+             Catch::Contains("[contacts] sole") && Catch::Contains("HEEL TOE RIGHT LEFT"));
+  CHECK_THAT(error_of(robot + "[contacts]\nsole = b bottom -0.25 0.25 0.1 -0.1\n[initial]\nbase = 0 0 0.1 0 0 0\n"),
+             Catch::Contains("RIGHT < LEFT"));
+  CHECK_THAT(error_of(robot + "[contacts]\nsole_polygon = p bottom 0 0 1 0\n[initial]\nbase = 0 0 0.1 0 0 0\n"),
+             Catch::Contains("at least three vertices"));
+  CHECK_THAT(error_of(std::string(kMinimal) + "biped = no\n[contacts]\nsole_polygon = p b 0 0 1 0 0 1\n"
+                                              "[initial]\nbase = 0 0 0\n"),
+             Catch::Contains("needs a floating base"));
+  CHECK_THAT(error_of(robot + "[contacts]\npoint = p top\n"), Catch::Contains("[initial] base") &&
+                                                                  Catch::Contains("x y z roll pitch yaw"));
+  CHECK_THAT(error_of(robot + "[contacts]\npoint = p top\n[initial]\nbase = 0 0 0.1\n"),
+             Catch::Contains("[initial] base"));
+  CHECK_THAT(error_of("[robot]\nurdf = r.urdf\nbase = floating\n"), Catch::Contains("[robot] base") &&
+                                                                        Catch::Contains("biped = no"));
+  CHECK_THAT(error_of(robot + "[contacts]\npoint = p top\n[physics]\nslope = 10\n[initial]\nbase = 0 0 0.1 0 0 0\n"),
+             Catch::Contains("[physics] slope") && Catch::Contains("incline"));
+  CHECK_THAT(error_of(robot + "[contacts]\npoint = p top\n[ground]\nincline = 95 0\n[initial]\nbase = 0 0 0.1 0 0 0\n"),
+             Catch::Contains("[ground] incline") && Catch::Contains("[0, 90)"));
+  CHECK_THAT(error_of(robot + "[contacts]\npoint = p top\n[ground]\nincline = 5 0\nregion = 1 0 0.5\n"
+                              "[initial]\nbase = 0 0 0.1 0 0 0\n"),
+             Catch::Contains("one plane"));
+  CHECK_THAT(error_of(std::string(kMinimal) + "biped = no\n[contacts]\npoint = p top\n[ground]\nincline = 5 0\n"
+                                              "[initial]\nbase = 0 0 0\n"),
+             Catch::Contains("[ground] incline") && Catch::Contains("floating base"));
+  CHECK_THAT(error_of(std::string(kMinimal) + "base = spherical\n"), Catch::Contains("[robot] base"));
+}

@@ -78,7 +78,9 @@ WalkRun run(const WalkScenario& scenario, bool record, bool write_files, std::fu
   WalkRecording recording(record);
   WalkRunOptions options;
   options.write_files = write_files;
-  options.on_sample = [&recording](const WalkSample& s) { recording.add(s); };
+  options.on_state_row = [&recording](const WalkSample& s, const std::vector<double>& numbers) {
+    recording.add(s, numbers);
+  };
   if (progress)
     options.progress = [&progress](const std::string& line) {
       nb::gil_scoped_acquire gil;

@@ -13,8 +13,8 @@ class WalkRecording {
   // keep_all: every sample (else only the last one, for a run's summary).
   explicit WalkRecording(bool keep_all) : keep_all_(keep_all) {}
 
-  // One sample: t, q, v, per contact (n, t, heel, toe), com x z vx vz, energies, residuals.
-  void add(const WalkSample& sample);
+  // One sample: t and its state CSV row's numbers (state_row_numbers: q, v, forces, com, energies, residuals).
+  void add(const WalkSample& sample, const std::vector<double>& numbers);
 
   // The numeric columns of the state CSV (all but phase and stance) in its order, rows × columns row-major,
   // given the run's state_columns; moves the samples out.
@@ -27,13 +27,11 @@ class WalkRecording {
   std::vector<std::string>& stance() { return stance_; }
 
  private:
-  // Indices into a recorded row of each numeric CSV column (t, q, v, forces of each contact: 2 for a point, 4 for a
-  // sole, com, energies, residuals), found from the columns' names.
-  std::vector<size_t> numeric_layout(const std::vector<std::string>& columns, std::vector<std::string>* names) const;
+  // Error unless the recorded rows are the numeric columns of `columns` (all but phase and stance); their names.
+  void check_columns(const std::vector<std::string>& columns, std::vector<std::string>* names) const;
 
   bool keep_all_;
   size_t width_ = 0;
-  int nq_ = 0, nv_ = 0, ncontacts_ = 0;
   std::vector<double> values_;   // rows × width_
   std::vector<double> last_;     // width_
   std::vector<std::string> phase_, stance_;

@@ -15,16 +15,55 @@ std::vector<std::string> state_columns(const Walker& walker) {
   for (const std::string& n : walker.model().v_names()) columns.push_back("v." + n);
   for (const Contact& c : walker.contacts().contacts()) {
     columns.push_back("f." + c.name + ".n");
+    if (c.spatial()) {
+      // 3-D: the whole force (world axes), and a sole's or edge's centre of pressure (its frame's x–y).
+      for (const char* axis : {".fx", ".fy", ".fz"}) columns.push_back("f." + c.name + axis);
+      if (c.kind != ContactKind::Point)
+        for (const char* axis : {".cop_x", ".cop_y"}) columns.push_back("f." + c.name + axis);
+      continue;
+    }
     columns.push_back("f." + c.name + ".t");
     if (c.kind == ContactKind::Sole) {
       columns.push_back("f." + c.name + ".heel");
       columns.push_back("f." + c.name + ".toe");
     }
   }
-  for (const char* c : {"com.x", "com.z", "com.vx", "com.vz", "energy.kinetic", "energy.potential",
-                        "residual.position", "residual.velocity"})
+  const bool spatial = walker.scenario().base == Base::Floating;
+  for (const char* c : spatial ? std::vector<const char*>{"com.x", "com.y", "com.z", "com.vx", "com.vy", "com.vz"}
+                               : std::vector<const char*>{"com.x", "com.z", "com.vx", "com.vz"})
+    columns.push_back(c);
+  for (const char* c : {"energy.kinetic", "energy.potential", "residual.position", "residual.velocity"})
     columns.push_back(c);
   return columns;
+}
+
+void state_row_numbers(const Walker& walker, const WalkSample& s, std::vector<double>& numbers) {
+  numbers.clear();
+  for (int i = 0; i < s.q.size(); ++i) numbers.push_back(s.q[i]);
+  for (int i = 0; i < s.v.size(); ++i) numbers.push_back(s.v[i]);
+  for (std::size_t c = 0; c < s.forces.size(); ++c) {
+    const Contact& contact = walker.contacts()[static_cast<int>(c)];
+    const ContactForce& f = s.forces[c];
+    numbers.push_back(f.normal);
+    if (contact.spatial()) {
+      for (int k = 0; k < 3; ++k) numbers.push_back(f.force[k]);
+      if (contact.kind != ContactKind::Point)
+        for (int k = 0; k < 2; ++k) numbers.push_back(s.center_of_pressure[c][k]);
+      continue;
+    }
+    numbers.push_back(f.tangential);
+    if (contact.kind == ContactKind::Sole) {
+      numbers.push_back(f.heel);
+      numbers.push_back(f.toe);
+    }
+  }
+  // The centre of mass: x, z and their rates in the plane; x, y, z and theirs in 3-D.
+  const bool spatial = walker.scenario().base == Base::Floating;
+  for (int k = 0; k < 3; ++k)
+    if (spatial || k != 1) numbers.push_back(s.com[k]);
+  for (int k = 0; k < 3; ++k)
+    if (spatial || k != 1) numbers.push_back(s.com_velocity[k]);
+  for (double x : {s.kinetic, s.potential, s.residual.position, s.residual.velocity}) numbers.push_back(x);
 }
 
 namespace {
@@ -51,18 +90,10 @@ WalkOutputs open_outputs(const WalkScenario& scenario, const Walker& walker, boo
   return out;
 }
 
-// One row of the state CSV (columns of state_columns).
-void write_state_row(CsvWriter& states, const Walker& walker, const WalkSample& s) {
+// One row of the state CSV: t, phase, stance, then its numbers (state_row_numbers).
+void write_state_row(CsvWriter& states, const WalkSample& s, const std::vector<double>& numbers) {
   states.number(s.time).text(s.phase).text(s.stance);
-  for (int i = 0; i < s.q.size(); ++i) states.number(s.q[i]);
-  for (int i = 0; i < s.v.size(); ++i) states.number(s.v[i]);
-  for (std::size_t c = 0; c < s.forces.size(); ++c) {
-    states.number(s.forces[c].normal).number(s.forces[c].tangential);
-    if (walker.contacts()[static_cast<int>(c)].kind == ContactKind::Sole)
-      states.number(s.forces[c].heel).number(s.forces[c].toe);
-  }
-  states.number(s.com.x()).number(s.com.z()).number(s.com_velocity.x()).number(s.com_velocity.z());
-  states.number(s.kinetic).number(s.potential).number(s.residual.position).number(s.residual.velocity);
+  for (double x : numbers) states.number(x);
   states.end_row();
 }
 
@@ -114,12 +145,15 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
 
   // Samples: one CSV row each, residual maxima.
   IntegratorOptions integrator = scenario.integrator;
+  std::vector<double> numbers;
   integrator.on_sample = [&](double t, const double* x, SampleKind) {
     const WalkSample s = walker.sample(t, x);
     run.max_position_residual = std::max(run.max_position_residual, s.residual.position);
     run.max_velocity_residual = std::max(run.max_velocity_residual, s.residual.velocity);
     if (options.on_sample) options.on_sample(s);
-    if (states) write_state_row(*states, walker, s);
+    state_row_numbers(walker, s, numbers);
+    if (options.on_state_row) options.on_state_row(s, numbers);
+    if (states) write_state_row(*states, s, numbers);
     report_progress(t);
   };
   integrator.interrupt = options.interrupt;

@@ -90,8 +90,40 @@ Vector3 vector3(const KeyValueFile& f, const std::string& section, const std::st
 
 WalkScenario load_walk_scenario(const std::string& path) { return read_walk_scenario(KeyValueFile::load(path)); }
 
-// [contacts]: `sole = NAME FRAME HEEL TOE` and `point = NAME FRAME`, in order.
+// The numbers of a contact entry's tokens from `first` on, each a position within the scenario limits.
+static std::vector<double> contact_numbers(const KeyValueFile& f, const KeyValueFile::Entry& e,
+                                           const std::vector<std::string>& tokens, std::size_t first) {
+  KeyValueFile::Entry numbers = e;
+  numbers.value.clear();
+  for (std::size_t i = first; i < tokens.size(); ++i) numbers.value += tokens[i] + " ";
+  const auto v = f.numbers_of(numbers, static_cast<int>(tokens.size() - first));
+  for (double x : v)
+    if (!(x >= walk_limits::kPosition.lo && x <= walk_limits::kPosition.hi)) f.fail(e, out_of(walk_limits::kPosition, x));
+  return v;
+}
+
+// One `sole = …` entry: NAME FRAME HEEL TOE on a planar base, NAME FRAME HEEL TOE RIGHT LEFT (a rectangle) on a
+// floating one.
+static void read_sole(const KeyValueFile& f, const KeyValueFile::Entry& e, const std::vector<std::string>& tokens,
+                      bool spatial, WalkScenario::ContactSpec& c) {
+  if (!spatial && tokens.size() != 4) f.fail(e, "expected 'NAME FRAME HEEL TOE'");
+  if (spatial && tokens.size() != 6)
+    f.fail(e, "expected 'NAME FRAME HEEL TOE RIGHT LEFT' (a sole on a floating base is a rectangle: its sides "
+              "along the sole frame's y axis too)");
+  const auto v = contact_numbers(f, e, tokens, 2);
+  if (!(v[0] < v[1])) f.fail(e, "the heel must be behind the toe (HEEL < TOE)");
+  c.kind = ContactKind::Sole;
+  c.heel = v[0];
+  c.toe = v[1];
+  if (!spatial) return;
+  if (!(v[2] < v[3])) f.fail(e, "the right side must be right of the left one (RIGHT < LEFT)");
+  c.right = v[2];
+  c.left = v[3];
+}
+
+// [contacts]: `sole = …`, `sole_polygon = NAME FRAME x1 y1 x2 y2 …` (floating base) and `point = NAME FRAME`, in order.
 static void read_contacts(const KeyValueFile& f, WalkScenario& s) {
+  const bool spatial = s.base == Base::Floating;
   for (const auto& e : f.entries("contacts", "")) {
     std::istringstream in(e.value);
     std::vector<std::string> tokens;
@@ -99,21 +131,18 @@ static void read_contacts(const KeyValueFile& f, WalkScenario& s) {
     while (in >> token) tokens.push_back(token);
     WalkScenario::ContactSpec c;
     if (e.key == "sole") {
-      if (tokens.size() != 4) f.fail(e, "expected 'NAME FRAME HEEL TOE'");
-      KeyValueFile::Entry numbers = e;
-      numbers.value = tokens[2] + " " + tokens[3];
-      const auto v = f.numbers_of(numbers, 2);
-      for (double x : v)
-        if (!(x >= walk_limits::kPosition.lo && x <= walk_limits::kPosition.hi))
-          f.fail(e, out_of(walk_limits::kPosition, x));
-      if (!(v[0] < v[1])) f.fail(e, "the heel must be behind the toe (HEEL < TOE)");
+      read_sole(f, e, tokens, spatial, c);
+    } else if (e.key == "sole_polygon") {
+      if (!spatial) f.fail(e, "a polygon sole needs a floating base ([robot] base = floating)");
+      if (tokens.size() < 8 || tokens.size() % 2 != 0)
+        f.fail(e, "expected 'NAME FRAME x1 y1 x2 y2 x3 y3 …' (at least three vertices, counter-clockwise)");
+      const auto v = contact_numbers(f, e, tokens, 2);
       c.kind = ContactKind::Sole;
-      c.heel = v[0];
-      c.toe = v[1];
+      for (std::size_t k = 0; k + 1 < v.size(); k += 2) c.polygon.emplace_back(v[k], v[k + 1]);
     } else if (e.key == "point") {
       if (tokens.size() != 2) f.fail(e, "expected 'NAME FRAME'");
     } else {
-      f.fail(e, "unknown key (expected 'sole' or 'point')");
+      f.fail(e, "unknown key (expected 'sole', 'sole_polygon' or 'point')");
     }
     c.name = tokens[0];
     c.frame = tokens[1];
@@ -154,7 +183,39 @@ void read_ground(const KeyValueFile& f, WalkScenario& s) {
     if (s.ground.size() > 1 && !(r.x_begin > s.ground.back().x_begin)) f.fail(e, "x_begin must increase");
     s.ground.push_back(r);
   }
+  // `incline = SLOPE HEADING` (degrees): the first region's plane rises at SLOPE toward the world heading HEADING
+  // (a floating base's ground; one region).
+  if (f.has("ground", "incline")) {
+    if (s.base != Base::Floating)
+      f.fail("ground", "incline", "an inclined ground is for a floating base; a planar robot tilts gravity "
+                                  "([physics] slope)");
+    if (s.ground.size() > 1) f.fail("ground", "incline", "an inclined ground is one plane: no 'region' with it");
+    const std::vector<double> v = f.numbers("ground", "incline", 2);
+    if (!(v[0] >= 0.0 && v[0] < 90.0)) f.fail("ground", "incline", "the slope must be in [0, 90) degrees");
+    if (!(std::abs(v[1]) <= 360.0)) f.fail("ground", "incline", "the heading must be within ±360 degrees");
+    GroundRegion plane = Ground::inclined(v[0] * kDegree, v[1] * kDegree, first.friction, first.height).region(0);
+    plane.name = first.name.empty() ? plane.name : first.name;
+    s.ground = {plane};
+  }
+}
 
+// [initial] of a floating base: base = x y z roll pitch yaw, base_rate = ẋ ẏ ż ω_x ω_y ω_z (world axes).
+void read_floating_base(const KeyValueFile& f, WalkScenario& s, double angle_scale) {
+  if (!f.has("initial", "base"))
+    f.fail("initial", "base", "missing: a floating base is placed by 'base = x y z roll pitch yaw'");
+  s.base_given = true;
+  const std::vector<double> pose = f.numbers("initial", "base", 6);
+  s.base_position = Vector3(pose[0], pose[1], pose[2]);
+  s.base_rpy = angle_scale * Vector3(pose[3], pose[4], pose[5]);
+  check_each(f, "initial", "base", s.base_position, walk_limits::kPosition);
+  check_each(f, "initial", "base", s.base_rpy, walk_limits::kAngle);
+  if (f.has("initial", "base_rate")) {
+    const std::vector<double> rate = f.numbers("initial", "base_rate", 6);
+    s.base_linear_rate = Vector3(rate[0], rate[1], rate[2]);
+    s.base_angular_rate = angle_scale * Vector3(rate[3], rate[4], rate[5]);
+    check_each(f, "initial", "base_rate", s.base_linear_rate, walk_limits::kRate);
+    check_each(f, "initial", "base_rate", s.base_angular_rate, walk_limits::kRate);
+  }
 }
 
 // [initial]: the stance foot or the base, the joints' angles and rates.
@@ -172,7 +233,9 @@ void read_initial(const KeyValueFile& f, WalkScenario& s) {
   s.stance_pitch = f.number("initial", "pitch", 0.0) * angle_scale;
   if (!(std::abs(s.stance_pitch) <= walk_limits::kAngle.hi))
     f.fail("initial", "pitch", out_of(walk_limits::kAngle, s.stance_pitch));
-  if (f.has("initial", "base")) {
+  if (s.base == Base::Floating) {
+    read_floating_base(f, s, angle_scale);
+  } else if (f.has("initial", "base")) {
     s.base_given = true;
     s.base_pose = vector3(f, "initial", "base", s.base_pose);
     s.base_pose[2] *= angle_scale;
@@ -300,6 +363,10 @@ WalkScenario read_walk_scenario(const KeyValueFile& f) {
   s.sole_toe = bounded(f, "robot", "sole_toe", s.sole_toe, walk_limits::kPosition);
   if (!(s.sole_heel < s.sole_toe)) f.fail("robot", "sole_toe", "must be greater than sole_heel");
   s.biped = f.boolean("robot", "biped", true);
+  s.base = choice(f, "robot", "base", "planar", {"planar", "floating"}) == "floating" ? Base::Floating : Base::Planar;
+  if (s.base == Base::Floating && s.biped)
+    f.fail("robot", "base", "a floating base is for robots other than the biped (biped = no): the biped's gait "
+                            "controllers are sagittal");
   read_contacts(f, s);
   if (f.has("robot", "turnover")) {
     std::istringstream in(f.text("robot", "turnover"));
@@ -311,6 +378,9 @@ WalkScenario read_walk_scenario(const KeyValueFile& f) {
   s.gravity = bounded(f, "physics", "gravity", s.gravity, walk_limits::kGravity);
   s.slope = f.number("physics", "slope", 0.0) * kDegree;
   if (!(std::abs(s.slope) < 0.5 * M_PI)) f.fail("physics", "slope", "must be between -90 and 90 (degrees)");
+  if (s.base == Base::Floating && s.slope != 0.0)
+    f.fail("physics", "slope", "tilts gravity for a planar robot; on a floating base the ground itself is inclined "
+                               "([ground] incline = SLOPE HEADING)");
   s.override_damping = f.has("physics", "damping");
   s.damping = bounded(f, "physics", "damping", s.damping, walk_limits::kDamping);
   s.drift_rate = bounded(f, "physics", "drift_rate", s.drift_rate, walk_limits::kDriftRate);

@@ -10,6 +10,7 @@
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
 #include "heeltoe/contact/projection.hpp"
+#include "heeltoe/contact/sole_polygon.hpp"
 #include "heeltoe/core/error.hpp"
 #include "heeltoe/io/urdf.hpp"
 #include "heeltoe/model/builder.hpp"
@@ -27,7 +28,10 @@ const char* to_string(ControllerKind kind) {
 
 namespace {
 
-bool is_base_joint(const std::string& name) { return name == "base_x" || name == "base_z" || name == "base_pitch"; }
+// The planar base's coordinates, or the floating base's joint (URDF loading names it root_joint).
+bool is_base_joint(const std::string& name) {
+  return name == "base_x" || name == "base_z" || name == "base_pitch" || name == "root_joint";
+}
 
 // The same tree with every joint's damping set to `damping` (the planar base's three coordinates keep theirs).
 Model with_joint_damping(const Model& m, double damping) {
@@ -63,14 +67,13 @@ Matrix3 pitch_rotation(double pitch) {
 }  // namespace
 
 Walker::Walker(const WalkScenario& scenario, Controller* controller) : scenario_(scenario) {
-  // The model on a planar base, with the scenario's gravity and damping.
-  Model loaded = load_urdf(scenario.urdf, Base::Planar);
+  // The model on a planar (or floating) base, with the scenario's gravity and damping.
+  Model loaded = load_urdf(scenario.urdf, scenario.base);
   if (scenario.override_damping) loaded = with_joint_damping(loaded, scenario.damping);
   // Gravity along −z, or tilted toward +x by the slope (flat ground as an incline whose fall line is +x).
   loaded.set_gravity(scenario.gravity * Vector3(std::sin(scenario.slope), 0.0, -std::cos(scenario.slope)));
   model_ = std::make_unique<Model>(std::move(loaded));
   data_ = std::make_unique<Data>(*model_);
-  if (model_->nq() != model_->nv()) throw ModelError(scenario.source + ": the walker needs a planar base (nq = nv)");
 
   // Contacts: the biped's soles (each with its heel and toe points), then the listed ones; the turnover points.
   for (int leg = 0; leg < (scenario.biped ? 2 : 0); ++leg) {
@@ -84,8 +87,7 @@ Walker::Walker(const WalkScenario& scenario, Controller* controller) : scenario_
       throw ScenarioError(scenario.source + ": [contacts] " + c.name + ": no frame '" + c.frame + "' in model '" +
                           model_->name() + "'");
     if (contacts_.has(c.name)) throw ScenarioError(scenario.source + ": [contacts] " + c.name + ": the name is taken");
-    if (c.kind == ContactKind::Sole) contacts_.add_sole(*model_, c.name, c.frame, c.heel, c.toe);
-    else contacts_.add_point(*model_, c.name, c.frame);
+    add_contact(c);
   }
   std::vector<TurnoverPoint> turnover;
   for (const std::string& name : scenario.turnover_frames) {
@@ -118,20 +120,37 @@ Walker::Walker(const WalkScenario& scenario, Controller* controller) : scenario_
 
 Walker::~Walker() = default;
 
+void Walker::add_contact(const WalkScenario::ContactSpec& c) {
+  // Sagittal on a planar base; spatial on a floating one (a sole is then a rectangle or a polygon).
+  const bool spatial = scenario_.base == Base::Floating;
+  try {
+    if (c.kind == ContactKind::Point)
+      contacts_.add_point(*model_, c.name, c.frame, spatial ? ContactSpace::Spatial : ContactSpace::Sagittal);
+    else if (!spatial) contacts_.add_sole(*model_, c.name, c.frame, c.heel, c.toe);
+    else if (!c.polygon.empty()) contacts_.add_sole_polygon(*model_, c.name, c.frame, c.polygon);
+    else contacts_.add_sole_rectangle(*model_, c.name, c.frame, c.heel, c.toe, c.right, c.left);
+  } catch (const ArgumentError& e) {
+    throw ScenarioError(scenario_.source + ": [contacts] " + c.name + ": " + e.what());
+  }
+}
+
 std::vector<double> Walker::initial_state() {
   const WalkScenario& s = scenario_;
   // Joint angles and rates by name.
   VectorX q = VectorX::Zero(model_->nq()), v = VectorX::Zero(model_->nv());
   for (const auto& [joint, angle] : s.joint_angles) {
     if (is_base_joint(joint))
-      throw ScenarioError(s.source + ": [initial] q." + joint + ": the base is placed by 'base = x z pitch' or "
-                          "from the stance foot");
+      throw ScenarioError(s.source + ": [initial] q." + joint + ": the base is placed by [initial] base (" +
+                          (s.base == Base::Floating ? "x y z roll pitch yaw" : "x z pitch") +
+                          ") or from the stance foot");
     if (!model_->has_frame(joint) || model_->frame(model_->frame_index(joint)).kind != FrameKind::Joint)
       throw ScenarioError(s.source + ": [initial] q." + joint + ": no joint '" + joint + "' in model '" +
                           model_->name() + "'");
     q[model_->q_index(joint)] = angle;
   }
   for (const auto& [joint, rate] : s.joint_rates) {
+    if (is_base_joint(joint))
+      throw ScenarioError(s.source + ": [initial] v." + joint + ": the base's rates are [initial] base_rate");
     if (!model_->has_frame(joint) || model_->frame(model_->frame_index(joint)).kind != FrameKind::Joint)
       throw ScenarioError(s.source + ": [initial] v." + joint + ": no joint '" + joint + "' in model '" +
                           model_->name() + "'");
@@ -140,7 +159,9 @@ std::vector<double> Walker::initial_state() {
 
   // The base as given (every contact touching the ground a candidate), or from the stance foot.
   ContactModes proposed = contacts_.all_off();
-  if (s.base_given) {
+  if (s.base == Base::Floating) {
+    set_floating_base(q, v);
+  } else if (s.base_given) {
     q[model_->q_index("base_x")] = s.base_pose[0];
     q[model_->q_index("base_z")] = s.base_pose[1];
     q[model_->q_index("base_pitch")] = s.base_pose[2];
@@ -159,6 +180,23 @@ std::vector<double> Walker::initial_state() {
   rear_ = biped() ? rear_after(feet_, modes(), s.stance_leg) : 0;
   events_.clear();
   return x;
+}
+
+void Walker::set_floating_base(VectorX& q, VectorX& v) const {
+  // q: position and unit quaternion (x y z w) of R = Rz(yaw) Ry(pitch) Rx(roll); v = (ω, v) in the root link's
+  // frame from the world rates: ω_b = Rᵀ ω, v_b = Rᵀ ṗ.
+  const WalkScenario& s = scenario_;
+  const int base = model_->joint_index("root_joint");
+  if (model_->joint_type(base) != JointType::Floating)
+    throw ScenarioError(s.source + ": [robot] base = floating: the model's root_joint is not a floating joint");
+  const Matrix3 r = (Eigen::AngleAxisd(s.base_rpy.z(), Vector3::UnitZ()) *
+                     Eigen::AngleAxisd(s.base_rpy.y(), Vector3::UnitY()) *
+                     Eigen::AngleAxisd(s.base_rpy.x(), Vector3::UnitX())).toRotationMatrix();
+  const int iq = model_->q_index(base), iv = model_->v_index(base);
+  q.segment<3>(iq) = s.base_position;
+  q.segment<4>(iq + 3) = Quaternion(r).coeffs();
+  v.segment<3>(iv) = r.transpose() * s.base_angular_rate;
+  v.segment<3>(iv + 3) = r.transpose() * s.base_linear_rate;
 }
 
 void Walker::place_on_stance_foot(VectorX& q, ContactModes& proposed) const {
@@ -266,6 +304,17 @@ WalkSample Walker::sample(double t, const double* x) {
   static_cast<ContactSample&>(s) = simulator_->sample(t, x);
   s.phase = phase();
   s.stance = rear_leg_name();
+  // Spatial soles' centres of pressure from their wrenches (sole_polygon.hpp).
+  s.center_of_pressure.assign(static_cast<std::size_t>(contacts_.size()), Vector2::Zero());
+  bool placed = false;
+  for (int c = 0; c < contacts_.size(); ++c) {
+    const Contact& contact = contacts_[c];
+    if (!contact.spatial() || contact.kind == ContactKind::Point || !s.forces[c].active) continue;
+    if (!placed) forward_kinematics(*model_, *data_, s.q);
+    placed = true;
+    const Matrix3 rotation = contact_frame_rotation(contact, data_->body_placement[contact.body], simulator_->ground());
+    s.center_of_pressure[c] = sole_wrench_margins(contact, rotation, s.forces[c]).center_of_pressure;
+  }
   return s;
 }
 

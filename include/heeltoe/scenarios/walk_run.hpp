@@ -19,6 +19,8 @@ struct WalkRunOptions {
   bool write_files = true;                                  // write scenario.state_csv / events_csv (if non-empty)
   std::function<void(const std::string& line)> progress;    // called about once per wall second (long runs)
   std::function<void(const WalkSample& sample)> on_sample;  // every sample (tests)
+  // Every sample with its state CSV row's numbers (state_row_numbers), written or not (the Python package keeps them).
+  std::function<void(const WalkSample& sample, const std::vector<double>& numbers)> on_state_row;
   Controller* controller = nullptr;   // a user's controller instead of the scenario's (it must outlive the run)
   // Polled thousands of times per second (IntegratorOptions::interrupt): true stops the run as Interrupted, which
   // writes nothing, like any failed run.
@@ -54,5 +56,9 @@ WalkRunResult run_walk(const WalkScenario& scenario, const WalkRunOptions& optio
 
 // The state CSV's column names for a walker (docs/cli.md).
 std::vector<std::string> state_columns(const Walker& walker);
+// The numbers of one sample's state CSV row after t, phase and stance, in state_columns' order: q, v, each
+// contact's forces (sagittal: n, t, and a sole's heel, toe; spatial: n, fx, fy, fz, and a sole's or edge's cop_x,
+// cop_y), the centre of mass and its velocity (x, z; in 3-D x, y, z), the energies and residuals.
+void state_row_numbers(const Walker& walker, const WalkSample& sample, std::vector<double>& numbers);
 
 }  // namespace heeltoe

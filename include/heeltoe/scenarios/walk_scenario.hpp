@@ -12,6 +12,7 @@
 #include "heeltoe/control/puppet.hpp"
 #include "heeltoe/control/walking_feedback.hpp"
 #include "heeltoe/hybrid/integrator.hpp"
+#include "heeltoe/io/urdf.hpp"
 
 namespace heeltoe {
 
@@ -31,9 +32,11 @@ struct WalkScenario {
   std::string name;            // short name
   std::string description;     // one line
 
-  // Robot: a URDF on a planar base, its two soles (frames, heel and toe along the sole's x axis) and the points
+  // Robot: a URDF on a planar base (or, for any robot that is not the biped, a 3-D floating base: base =
+  // Base::Floating, its contacts spatial), its two soles (frames, heel and toe along the sole's x axis) and the points
   // whose touching the ground is a turnover.
   std::string urdf;
+  Base base = Base::Planar;                        // Planar or Floating ([robot] base)
   BipedLayout layout = BipedLayout::maeba();
   double sole_heel = -0.5;                         // m, along each sole frame's x axis
   double sole_toe = 1.0;                           // m
@@ -41,10 +44,14 @@ struct WalkScenario {
   // Any other planar robot: biped = false, its contacts listed (sole = NAME FRAME HEEL TOE, point = NAME FRAME in
   // [contacts]); the biped's legs add their soles before these.
   bool biped = true;
+  // On a floating base the contacts are spatial: a sole is a polygon (sole = NAME FRAME HEEL TOE RIGHT LEFT, a
+  // rectangle, or sole_polygon = NAME FRAME x1 y1 x2 y2 …), a point is a 3-D point.
   struct ContactSpec {
     ContactKind kind = ContactKind::Point;
     std::string name, frame;
     double heel = 0.0, toe = 0.0;   // a sole's ends along its frame's x axis (m)
+    double right = 0.0, left = 0.0; // a spatial rectangle's sides along its frame's y axis (m), right < left
+    std::vector<Vector2> polygon;   // a spatial polygon's vertices (sole frame x–y, m, counter-clockwise)
   };
   std::vector<ContactSpec> contacts;
 
@@ -72,6 +79,13 @@ struct WalkScenario {
   bool base_given = false;
   Vector3 base_pose = Vector3::Zero();             // m, m, rad
   Vector3 base_rate = Vector3::Zero();             // m/s, m/s, rad/s
+  // A floating base: base = x y z roll pitch yaw (the root link's origin in the world and its orientation,
+  // R = Rz(yaw) Ry(pitch) Rx(roll)), base_rate = ẋ ẏ ż ω_x ω_y ω_z (world axes: the origin's velocity and the
+  // angular velocity).
+  Vector3 base_position = Vector3::Zero();         // m
+  Vector3 base_rpy = Vector3::Zero();              // rad
+  Vector3 base_linear_rate = Vector3::Zero();      // m/s, world
+  Vector3 base_angular_rate = Vector3::Zero();     // rad/s, world
   std::map<std::string, double> joint_angles;      // rad
   std::map<std::string, double> joint_rates;       // rad/s
 

@@ -42,6 +42,8 @@ struct WalkEvent {
 // paper's names of the moment.
 struct WalkSample : ContactSample {
   std::string phase, stance;
+  // Per contact: a spatial sole's centre of pressure (sole frame x–y, m; 0 when it carries no load or is not one).
+  std::vector<Vector2> center_of_pressure;
 };
 
 class Walker : public HybridSystem {
@@ -98,6 +100,10 @@ class Walker : public HybridSystem {
   // The biped's base placed from its stance foot (scenario's stance leg, contact, x, pitch), its stance contact
   // proposed sticking.
   void place_on_stance_foot(VectorX& q, ContactModes& proposed) const;
+  // A floating base's q and v from the scenario's pose and world rates.
+  void set_floating_base(VectorX& q, VectorX& v) const;
+  // One listed contact into the set (ScenarioError naming it when the set refuses it).
+  void add_contact(const WalkScenario::ContactSpec& c);
   bool biped() const { return feet_.sole[0] >= 0; }
   // The event just logged by the simulator, in the paper's names (energies, roles after it, heel position).
   void log_event(WalkEvent& event, int leg, const double* x);
