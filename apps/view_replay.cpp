@@ -18,6 +18,7 @@
 #include "heeltoe/io/urdf.hpp"
 #include "heeltoe/io/urdf_visuals.hpp"
 #include "heeltoe/model/data.hpp"
+#include "heeltoe/scenarios/scenario_contacts.hpp"
 
 namespace heeltoe::cli {
 
@@ -44,23 +45,6 @@ ViewBase detect_base(const CsvTable& state) {
   throw Error(state.source() + ": no column of the robot's base: a planar run has q.base_x, q.base_z and "
               "q.base_pitch, a 3-D run q.root_joint.x, .y, .z, .qx, .qy, .qz, .qw (docs/cli.md); is this a state "
               "file of heeltoe walk?");
-}
-
-// The contacts of the scenario, named and ordered as the walker names them (and as the CSV's f.<contact> columns
-// are): the biped's soles (each followed by its heel and toe points), then the scenario's [contacts].
-ContactSet scenario_contacts(const WalkScenario& s, const Model& model) {
-  ContactSet contacts;
-  for (int leg = 0; leg < (s.biped ? 2 : 0); ++leg) {
-    const BipedLeg& l = s.layout.legs[leg];
-    contacts.add_sole(model, l.contact, l.sole, s.sole_heel, s.sole_toe);
-  }
-  for (const WalkScenario::ContactSpec& c : s.contacts) {
-    if (c.kind == ContactKind::Sole)
-      contacts.add_sole(model, c.name, c.frame, c.heel, c.toe);
-    else
-      contacts.add_point(model, c.name, c.frame);
-  }
-  return contacts;
 }
 
 // The robot's size: the largest distance between two of its frames at the neutral configuration, with its soles.
@@ -239,7 +223,8 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
   r.ground = scenario.ground;
   if (state.rows() == 0) throw Error(state.source() + ": the file has a header but no rows: nothing to replay");
 
-  if (base == ViewBase::Auto) base = detect_base(state);
+  // The scenario's floating base, else the base the columns show (a planar scenario's rows may be 3-D ones).
+  if (base == ViewBase::Auto) base = scenario.base == Base::Floating ? ViewBase::Floating : detect_base(state);
   r.base = base == ViewBase::Planar ? "planar" : "floating";
   std::string urdf_text, why;
   if (!read_text_file(scenario.urdf, kUrdfFileLimit, "a URDF file", urdf_text, why))
@@ -292,17 +277,25 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
   for (const std::string& n : v_names) have_v = have_v && state.has("v." + n);
   if (have_v)
     for (const std::string& n : v_names) v_col.push_back(state.numbers("v." + n, "a velocity"));
+  // A contact's columns: planar n, t (and a sole's heel, toe); 3-D n, fx, fy, fz (and a sole's or edge's cop_x,
+  // cop_y).
   struct ForceColumns {
-    std::vector<double> n, t, tx, ty, heel, toe;
+    std::vector<double> n, t, fx, fy, fz, heel, toe, cop_x, cop_y;
   };
   std::vector<ForceColumns> force(static_cast<std::size_t>(contacts.size()));
   for (int c = 0; c < contacts.size(); ++c) {
     const std::string p = "f." + contacts[c].name + ".";
     ForceColumns& f = force[static_cast<std::size_t>(c)];
     f.n = state.numbers(p + "n", "the normal force on the contact '" + contacts[c].name + "'" + of_run);
-    if (state.has(p + "tx") || state.has(p + "ty")) {
-      f.tx = state.numbers(p + "tx", "the tangential force along x on the contact '" + contacts[c].name + "'");
-      f.ty = state.numbers(p + "ty", "the tangential force along y on the contact '" + contacts[c].name + "'");
+    if (state.has(p + "fx") || state.has(p + "fy") || state.has(p + "fz")) {
+      const std::string whose = " on the contact '" + contacts[c].name + "'";
+      f.fx = state.numbers(p + "fx", "the force along world x" + whose);
+      f.fy = state.numbers(p + "fy", "the force along world y" + whose);
+      f.fz = state.numbers(p + "fz", "the force along world z" + whose);
+      if (state.has(p + "cop_x") || state.has(p + "cop_y")) {
+        f.cop_x = state.numbers(p + "cop_x", "the centre of pressure along the sole frame's x" + whose);
+        f.cop_y = state.numbers(p + "cop_y", "the centre of pressure along the sole frame's y" + whose);
+      }
     } else {
       f.t = state.numbers(p + "t", "the tangential force on the contact '" + contacts[c].name + "'" + of_run);
     }
@@ -379,7 +372,10 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
       const Transform& X = data.body_placement[static_cast<std::size_t>(k.body)];
       Vector3 point;
       const double fn = f.n[i];
-      if (k.kind == ContactKind::Sole) {
+      if (!f.cop_x.empty()) {
+        // A 3-D sole or edge: its centre of pressure in its frame's x–y plane.
+        point = X.act_point(k.placement.act_point(Vector3(f.cop_x[i], f.cop_y[i], 0.0)));
+      } else if (k.kind == ContactKind::Sole) {
         double along = 0.0;
         if (!f.heel.empty() && f.heel[i] + f.toe[i] > 0.0)
           along = (f.heel[i] * k.heel + f.toe[i] * k.toe) / (f.heel[i] + f.toe[i]);
@@ -387,8 +383,10 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
       } else {
         point = X.act_point(k.placement.translation);
       }
-      const Vector3 tangential = f.t.empty() ? Vector3(f.tx[i], f.ty[i], 0.0) : Vector3(f.t[i], 0.0, 0.0);
-      const Vector3 world_force = tangential + Vector3(0.0, 0.0, fn);
+      // The whole force (3-D), or the planar one; its part along the ground's tangent plane under the point.
+      const Vector3 world_force = f.t.empty() ? Vector3(f.fx[i], f.fy[i], f.fz[i]) : Vector3(f.t[i], 0.0, fn);
+      const Vector3 normal = ground.plane_under(point).normal();
+      const Vector3 tangential = world_force - world_force.dot(normal) * normal;
       std::uint8_t mode = kModeOff;
       if (fn > 0.0) {
         // Friction bound under the contact: a sole's is the heel and toe grounds' mix (K_h F_R + K_t F_F) / f_n.
@@ -402,7 +400,7 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
           const int bf = body_frame[static_cast<std::size_t>(k.body)];
           const Vector6 twist = frame_velocity(model, data, bf);
           const Vector3 pv = twist.tail<3>() + twist.head<3>().cross(point - X.translation);
-          speed = std::hypot(pv.x(), pv.y());
+          speed = (pv - pv.dot(normal) * normal).norm();
         }
         const bool at_bound = tangential.norm() >= K * fn * (1.0 - kFrictionTolerance);
         mode = at_bound || speed > kSlipSpeed ? kModeSliding : kModeSticking;
@@ -414,7 +412,7 @@ Replay make_replay(const WalkScenario& scenario, const std::string& scenario_pat
         }
       } else {
         // Released: carrying nothing, yet touching the ground (within 1e-3 of the robot's size).
-        const double gap = point.z() - ground.height(point.x());
+        const double gap = ground.distance(point);
         if (gap < 1e-3 * r.scale) mode = kModeReleased;
       }
       for (int j = 0; j < 3; ++j) {

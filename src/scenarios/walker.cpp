@@ -14,6 +14,7 @@
 #include "heeltoe/core/error.hpp"
 #include "heeltoe/io/urdf.hpp"
 #include "heeltoe/model/builder.hpp"
+#include "heeltoe/scenarios/scenario_contacts.hpp"
 
 namespace heeltoe {
 
@@ -76,18 +77,11 @@ Walker::Walker(const WalkScenario& scenario, Controller* controller) : scenario_
   data_ = std::make_unique<Data>(*model_);
 
   // Contacts: the biped's soles (each with its heel and toe points), then the listed ones; the turnover points.
+  contacts_ = scenario_contacts(scenario, *model_);
   for (int leg = 0; leg < (scenario.biped ? 2 : 0); ++leg) {
-    const BipedLeg& l = scenario.layout.legs[leg];
-    feet_.sole[leg] = contacts_.add_sole(*model_, l.contact, l.sole, scenario.sole_heel, scenario.sole_toe);
+    feet_.sole[leg] = contacts_.index(scenario.layout.legs[leg].contact);
     feet_.heel[leg] = contacts_[feet_.sole[leg]].heel_contact;
     feet_.toe[leg] = contacts_[feet_.sole[leg]].toe_contact;
-  }
-  for (const WalkScenario::ContactSpec& c : scenario.contacts) {
-    if (!model_->has_frame(c.frame))
-      throw ScenarioError(scenario.source + ": [contacts] " + c.name + ": no frame '" + c.frame + "' in model '" +
-                          model_->name() + "'");
-    if (contacts_.has(c.name)) throw ScenarioError(scenario.source + ": [contacts] " + c.name + ": the name is taken");
-    add_contact(c);
   }
   std::vector<TurnoverPoint> turnover;
   for (const std::string& name : scenario.turnover_frames) {
@@ -119,20 +113,6 @@ Walker::Walker(const WalkScenario& scenario, Controller* controller) : scenario_
 }
 
 Walker::~Walker() = default;
-
-void Walker::add_contact(const WalkScenario::ContactSpec& c) {
-  // Sagittal on a planar base; spatial on a floating one (a sole is then a rectangle or a polygon).
-  const bool spatial = scenario_.base == Base::Floating;
-  try {
-    if (c.kind == ContactKind::Point)
-      contacts_.add_point(*model_, c.name, c.frame, spatial ? ContactSpace::Spatial : ContactSpace::Sagittal);
-    else if (!spatial) contacts_.add_sole(*model_, c.name, c.frame, c.heel, c.toe);
-    else if (!c.polygon.empty()) contacts_.add_sole_polygon(*model_, c.name, c.frame, c.polygon);
-    else contacts_.add_sole_rectangle(*model_, c.name, c.frame, c.heel, c.toe, c.right, c.left);
-  } catch (const ArgumentError& e) {
-    throw ScenarioError(scenario_.source + ": [contacts] " + c.name + ": " + e.what());
-  }
-}
 
 std::vector<double> Walker::initial_state() {
   const WalkScenario& s = scenario_;

@@ -102,8 +102,6 @@ class Walker : public HybridSystem {
   void place_on_stance_foot(VectorX& q, ContactModes& proposed) const;
   // A floating base's q and v from the scenario's pose and world rates.
   void set_floating_base(VectorX& q, VectorX& v) const;
-  // One listed contact into the set (ScenarioError naming it when the set refuses it).
-  void add_contact(const WalkScenario::ContactSpec& c);
   bool biped() const { return feet_.sole[0] >= 0; }
   // The event just logged by the simulator, in the paper's names (energies, roles after it, heel position).
   void log_event(WalkEvent& event, int leg, const double* x);
