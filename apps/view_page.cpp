@@ -151,6 +151,9 @@ std::string replay_json(const Replay& r) {
     j.key("height"), j.value(g.height);
     j.key("friction"), j.value(g.friction);
     j.key("name"), j.value(g.name);
+    j.key("normal"), j.open('[');   // the region's plane: its unit normal (+z: flat)
+    for (int k = 0; k < 3; ++k) j.value(g.normal[k]);
+    j.close(']');
     j.close('}');
   }
   j.close(']');

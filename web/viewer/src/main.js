@@ -81,22 +81,28 @@ class Scene {
     for (const g of data.ground) {
       const begin = Math.max(x0, g.begin ?? -Infinity), end = Math.min(x1, g.end ?? Infinity);
       if (!(end > begin)) continue;
+      // The region's plane: a group through (0, 0, height) turned from +z onto its normal (an incline in 3-D).
+      const plane = new THREE.Group();
+      plane.position.set(0, 0, g.height);
+      const n = g.normal ?? [0, 0, 1];
+      plane.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3(n[0], n[1], n[2]));
+      this.world.add(plane);
       const mesh = new THREE.Mesh(new THREE.BoxGeometry(end - begin, width, depth),
         new THREE.MeshLambertMaterial({ color: frictionColor(g.friction) }));
-      mesh.position.set((begin + end) / 2, 0, g.height - depth / 2);
-      this.world.add(mesh);
+      mesh.position.set((begin + end) / 2, 0, -depth / 2);
+      plane.add(mesh);
       const label = labelSprite(`K = ${g.friction}${g.name ? ` (${g.name})` : ''}`, 0.06 * L);
       const lx = Math.min(Math.max((begin + end) / 2, lo - 0.5 * L), hi + 0.5 * L);
-      label.position.set(Math.min(Math.max(lx, begin + 0.3 * L), end - 0.3 * L), 0.6 * width / 2, g.height + 0.02 * L);
-      this.world.add(label);
+      label.position.set(Math.min(Math.max(lx, begin + 0.3 * L), end - 0.3 * L), 0.6 * width / 2, 0.02 * L);
+      plane.add(label);
       // Stripes every metre-ish, so that sliding shows against the ground.
       const step = Math.pow(10, Math.round(Math.log10(L / 4)));
       const points = [];
       for (let x = Math.ceil(begin / step) * step; x <= end; x += step)
-        points.push(new THREE.Vector3(x, -width / 2, g.height + 1e-4 * L), new THREE.Vector3(x, width / 2, g.height + 1e-4 * L));
+        points.push(new THREE.Vector3(x, -width / 2, 1e-4 * L), new THREE.Vector3(x, width / 2, 1e-4 * L));
       const lines = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(points),
         new THREE.LineBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.12 }));
-      this.world.add(lines);
+      plane.add(lines);
     }
   }
 
@@ -227,7 +233,9 @@ class Scene {
     });
     const com = r.comAt(where);
     this.com.position.set(...com);
-    const ground = regionAt(r.data.ground, com[0]).height;
+    // The ground under the centre of mass: its region's plane at (x, y).
+    const region = regionAt(r.data.ground, com[0]), n = region.normal ?? [0, 0, 1];
+    const ground = region.height - (n[0] * com[0] + n[1] * com[1]) / n[2];
     this.comFoot.position.set(com[0], com[1], ground + 0.003 * this.L);
     const line = this.comLine.geometry.attributes.position;
     line.setXYZ(0, com[0], com[1], ground);
