@@ -73,11 +73,11 @@ void ContactSimulator::add_active_spatial_witnesses(int c, const ContactState& s
   }
   // Sliding: the slip along û₀, its turn, and the boundaries in x of the ground region under the contact (its
   // friction and plane change there), looked up a micrometre ahead along the slip so that a contact that has just
-  // crossed one belongs to the region beyond.
+  // crossed one belongs to the region beyond (the gap slack ahead, as for the sagittal contacts).
   witnesses.push_back({WitnessKind::Slip, c});
   witnesses.push_back({WitnessKind::SlipTurn, c});
   const ContactKinematics k = contact_kinematics(model_, *data_, contact, ground_);
-  const double ahead = state.slip.x() > 0.0 ? 1e-6 : state.slip.x() < 0.0 ? -1e-6 : 0.0;
+  const double ahead = state.slip.x() > 0.0 ? tolerances_.gap : state.slip.x() < 0.0 ? -tolerances_.gap : 0.0;
   const int region = ground_.region_index(k.position.x() + ahead);
   if (region > 0) witnesses.push_back({WitnessKind::RegionEdge, c, ground_.region(region).x_begin, 1.0});
   if (region + 1 < ground_.nregions())
@@ -106,7 +106,8 @@ double ContactSimulator::spatial_witness_value(const Witness& w, const ContactMo
     case WitnessKind::Gap: return k.gap;
     case WitnessKind::Slip: return k.tangential_velocity.dot(committed);
     case WitnessKind::SlipTurn:
-      return detail::sliding_direction(k.tangential_velocity, committed).dot(committed) - detail::kSlipTurnCosine;
+      return detail::sliding_direction(k.tangential_velocity, committed, tolerances_.velocity).dot(committed) -
+             detail::kSlipTurnCosine;
     case WitnessKind::RegionEdge: return w.offset * (k.position.x() - w.edge);
     default: return 0.0;
   }
@@ -136,7 +137,7 @@ void ContactSimulator::add_touching_spatial(const Family& family, const ContactM
   auto touches = [&](int point) {
     const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[point], ground_);
     const bool closed = std::find(closing.begin(), closing.end(), point) != closing.end();
-    return k.gap <= kTouchGap && (closed || std::abs(k.normal_velocity) <= kTouchVelocity);
+    return k.gap <= tolerances_.touch_gap && (closed || std::abs(k.normal_velocity) <= tolerances_.touch_velocity);
   };
   if (family.point >= 0) {
     if (modes[family.point].active() || touches(family.point)) touching.push_back(family.point);
@@ -164,7 +165,7 @@ const ContactModes& ContactSimulator::with_current_slip(const ContactModes& mode
     ContactState& state = solve_modes_[c];
     if (!contacts_[c].spatial() || state.mode != ContactMode::Sliding || state.slip == Vector3::Zero()) continue;
     const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[c], ground_);
-    state.slip = detail::sliding_direction(k.tangential_velocity, modes[c].slip);
+    state.slip = detail::sliding_direction(k.tangential_velocity, modes[c].slip, tolerances_.velocity);
   }
   return solve_modes_;
 }
@@ -173,11 +174,11 @@ void ContactSimulator::reanchor_slip(int c) {
   // The slip has turned by 60° from û₀: û₀ ← û(v), the contact slides on.
   forward_kinematics(model_, *data_, q_, v_);
   const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[c], ground_);
-  modes_[c].slip = detail::sliding_direction(k.tangential_velocity, modes_[c].slip);
+  modes_[c].slip = detail::sliding_direction(k.tangential_velocity, modes_[c].slip, tolerances_.velocity);
 }
 
 void ContactSimulator::settle_slip_onsets(const ContactModes& modes, Eigen::Ref<VectorX> q, Eigen::Ref<VectorX> v) {
-  // Each spatial contact that slides from rest (slip and spin below kSlipOnsetSpeed) held for one velocity
+  // Each spatial contact that slides from rest (slip and spin below the velocity slack) held for one velocity
   // projection: its leftover tangential velocity removed in the kinetic metric; the committed modes stay sliding.
   if (!spatial_sliding_possible_) return;
   forward_kinematics(model_, *data_, q, v);
@@ -193,7 +194,7 @@ void ContactSimulator::settle_slip_onsets(const ContactModes& modes, Eigen::Ref<
                             : std::abs(ground_.plane_under(k.position).normal().dot(
                                   body.rotation * data_->body_velocity[contact.body].head<3>())) *
                                   std::max(contact.torsion_radius, 0.5 * (contact.toe - contact.heel));
-    if (k.tangential_velocity.norm() > detail::kSlipOnsetSpeed || spin > detail::kSlipOnsetSpeed) continue;
+    if (k.tangential_velocity.norm() > tolerances_.velocity || spin > tolerances_.velocity) continue;
     at_rest[c] = ContactState::sticking_at(k.position);
     any = true;
   }
