@@ -52,7 +52,7 @@ TEST_CASE("every shipped scenario ends as a simulation should, with both integra
           "[walker][scenarios]") {
   const std::string name = GENERATE(as<std::string>{}, "maeba_walk.scn", "maeba_walk_feedback.scn",
                                     "maeba_free_fall_toe.scn", "maeba_free_fall_slide.scn", "box_incline.scn",
-                                    "rod_drop.scn");
+                                    "rod_drop.scn", "box_incline_3d.scn", "box_tumble.scn");
   const heeltoe::IntegratorKind kind = GENERATE(heeltoe::IntegratorKind::Cvode, heeltoe::IntegratorKind::FixedStep);
   if (name == "maeba_walk_feedback.scn" && kind == heeltoe::IntegratorKind::FixedStep) return;   // below
   check_scenario(name, kind);

@@ -244,6 +244,41 @@ ResetOutcome ContactSimulator::pass_accumulation(double t, double* x) {
   return outcome;
 }
 
+ContactModes ContactSimulator::resting_landing(const ContactModes& modes, const std::vector<int>& closing) const {
+  ContactModes resting = modes;
+  for (int c : closing) {
+    const Contact& contact = contacts_[c];
+    if (!contact.spatial() || contact.sole < 0) {
+      resting[c] = ContactState::sliding(1);   // its normal row only
+      continue;
+    }
+    // A spatial sole's corner: the corners down, of the sole's active member and of the closing ones.
+    const Contact& sole = contacts_[contact.sole];
+    std::vector<int> down;
+    auto put_down = [&](int corner) {
+      if (std::find(down.begin(), down.end(), corner) == down.end()) down.push_back(corner);
+    };
+    for (int k : sole.corner_contacts)
+      if (resting[k].active() || std::find(closing.begin(), closing.end(), k) != closing.end()) put_down(k);
+    for (int e : sole.edge_contacts)
+      if (resting[e].active()) put_down(contacts_[e].corner_contacts[0]), put_down(contacts_[e].corner_contacts[1]);
+    if (resting[contact.sole].active()) continue;   // the sole is flat already: the corner adds nothing
+    // One member of the group: the sole (three corners or more), the edge of two adjacent corners, or the corner.
+    int member = c;
+    if (down.size() >= 3) member = contact.sole;
+    for (int e : sole.edge_contacts) {
+      const std::vector<int>& ends = contacts_[e].corner_contacts;
+      if (down.size() == 2 && std::find(down.begin(), down.end(), ends[0]) != down.end() &&
+          std::find(down.begin(), down.end(), ends[1]) != down.end())
+        member = e;
+    }
+    for (const std::vector<int>* part : {&sole.corner_contacts, &sole.edge_contacts})
+      for (int k : *part) resting[k] = ContactState::off();
+    resting[member] = ContactState::sliding_along(Vector3::Zero());   // its normal (and angle) rows only
+  }
+  return resting;
+}
+
 int ContactSimulator::choose_after_event(double& t, const std::vector<int>& closing) {
   // Closing contacts: the impact map, releasing contacts that would pull (Eq. 20–24). A closing point that arrives
   // slower than the touch velocity (the root of a gap that closes at second order, or a separation of rounding size
@@ -263,9 +298,7 @@ int ContactSimulator::choose_after_event(double& t, const std::vector<int>& clos
     landing.friction = !options_.frictionless_impact;
     proposed = impact_->apply(*data_, q_, v_, modes_, closing, ground_, landing).modes;
   } else if (!closing.empty()) {
-    ContactModes resting = modes_;
-    for (int c : closing) resting[c] = ContactState::sliding(1);   // its normal row only
-    project_to_constraints(model_, *data_, contacts_, resting, ground_, q_, v_);
+    project_to_constraints(model_, *data_, contacts_, resting_landing(modes_, closing), ground_, q_, v_);
   }
   anchor_sticking_contacts(model_, *data_, contacts_, proposed, q_, ground_);
   project_to_constraints(model_, *data_, contacts_, proposed, ground_, q_, v_);

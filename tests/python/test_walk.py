@@ -41,6 +41,7 @@ def assert_same_table(table, header, rows):
     ("maeba_walk.scn", [], None),                     # the paper's run, to its turnover
     ("maeba_walk_feedback.scn", ["--end", "4"], 4.0),  # feedback, four steps' worth, to its end time
     ("maeba_free_fall_slide.scn", ["--integrator", "fixed"], None),
+    ("box_tumble.scn", [], None),                     # 3-D: a floating base, spatial sole, corners and edges
 ])
 def test_a_run_equals_the_commands_csv_bit_for_bit(heeltoe_cli, tmp_path, name, extra, end):
     path = repo_path("scenarios", name)

@@ -198,6 +198,11 @@ class ContactSimulator : public HybridSystem {
   // then the choice, with Painlevé's rule where none holds; sets modes_, projects. t moves by a passage. Returns the
   // Moreau steps taken (0: none).
   int choose_after_event(double& t, const std::vector<int>& closing);
+  // The rows a resting landing projects onto: `modes` with each closing contact's normal row added. A closing corner
+  // of a spatial sole joins what of its sole is already down: with the corners of its active edge or corner, three
+  // corners make the sole flat and an edge's two ends the edge (never a corner's rows beside its own sole's or
+  // edge's, which would be redundant).
+  ContactModes resting_landing(const ContactModes& modes, const std::vector<int>& closing) const;
   int pass_through(double& t, const ContactModes& proposed, ContactModes& chosen);
   std::string diagnose(double t, const ContactModes& proposed, const std::vector<int>& candidates);
 
