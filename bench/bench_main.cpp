@@ -11,9 +11,10 @@
 // median over the R rounds, and its ratio the median of the R paired ratios (heeltoe's batch over the Pinocchio
 // batch timed right after it), so that a slow spell of the machine falls on both libraries and on every cell alike.
 // Time is the thread's CPU time, so that a batch preempted by another process is not charged for the wait.
-// --profile rnea|crba|aba|jacobian|rnea_derivatives|aba_derivatives runs only heeltoe's call, about 2 s per model
-// (HEELTOE_PROFILE_SECONDS), for a profiler (perf, callgrind). aba and crba are timed against Pinocchio's faster
-// Convention (LOCAL or WORLD, chosen per model by a short paired measurement and named in the table).
+// --profile rnea|crba|aba|jacobian|rnea_derivatives|aba_derivatives|kkt runs only heeltoe's call, about 2 s per model
+// (HEELTOE_PROFILE_SECONDS), for a profiler (perf, callgrind); kkt only on the models with the KKT cell. aba and
+// crba are timed against Pinocchio's faster Convention (LOCAL or WORLD, chosen per model by a short paired
+// measurement and named in the table).
 #include <algorithm>
 #include <cstdlib>
 #include <ctime>
@@ -393,12 +394,16 @@ void draw_states(Case& c, const Layout& layout, int count) {
   }
 }
 
-// --profile: only heeltoe's call, about 2 s per model, for a profiler.
+// --profile: only heeltoe's call, about 2 s per model, for a profiler (kkt: the KKT cell's solve on its states).
 void profile(Case& c, const std::string& algorithm) {
   const heeltoe::Model& model = c.model;
   heeltoe::Data& data = c.data;
   const int frame = c.frame;
+  if (algorithm == "kkt" && !c.kkt) return;
+  const std::vector<State>& states = algorithm == "kkt" ? c.rest_states : c.states;
+  const heeltoe::Ground ground;
   const Call call = [&](const State& s) {
+    if (algorithm == "kkt") return c.kkt->solve(data, s.q, s.v, s.tau_damped, c.feet_modes, ground)[0];
     if (algorithm == "rnea") return heeltoe::rnea(model, data, s.q, s.v, s.a)[0];
     if (algorithm == "crba") return heeltoe::crba(model, data, s.q)(0, 0);
     if (algorithm == "aba") return heeltoe::aba(model, data, s.q, s.v, s.tau)[0];
@@ -406,10 +411,10 @@ void profile(Case& c, const std::string& algorithm) {
     if (algorithm == "aba_derivatives") return heeltoe::aba_derivatives(model, data, s.q, s.v, s.tau).d_dq(0, 0);
     return heeltoe::frame_jacobian(model, data, s.q, frame)(2, 0);
   };
-  const double ns = batch_ns(call, c.states, 2000);
+  const double ns = batch_ns(call, states, 2000);
   const double seconds = std::getenv("HEELTOE_PROFILE_SECONDS") ? std::atof(std::getenv("HEELTOE_PROFILE_SECONDS")) : 2.0;
   std::fprintf(stderr, "%s: profiling heeltoe %s, %.0f ns/call\n", c.entry.label.c_str(), algorithm.c_str(),
-               batch_ns(call, c.states, static_cast<long>(seconds * 1e9 / ns)));
+               batch_ns(call, states, static_cast<long>(seconds * 1e9 / ns)));
 }
 
 }  // namespace
@@ -434,15 +439,15 @@ int main(int argc, char** argv) try {
       std::cerr << e.label << ": heeltoe and Pinocchio disagree beyond " << opt.tolerance << "; no timing\n";
       return 1;
     }
-    if (!opt.profile.empty()) {
-      profile(c, opt.profile);
-      continue;
-    }
-    add_cells(c, e.label + " (" + std::to_string(c.model.nv()) + ")", cells);
-    if (!add_kkt_cell(c, layout, e.label + " (" + std::to_string(c.model.nv()) + ")", cells, opt.tolerance)) {
+    const std::string name = e.label + " (" + std::to_string(c.model.nv()) + ")";
+    std::vector<Cell> model_cells;
+    if (opt.profile.empty()) add_cells(c, name, model_cells);
+    if ((opt.profile.empty() || opt.profile == "kkt") && !add_kkt_cell(c, layout, name, model_cells, opt.tolerance)) {
       std::cerr << e.label << ": heeltoe's and Pinocchio's contact dynamics disagree beyond " << opt.tolerance << "\n";
       return 1;
     }
+    if (!opt.profile.empty()) profile(c, opt.profile);
+    for (Cell& x : model_cells) cells.push_back(std::move(x));
   }
   if (!opt.profile.empty()) return 0;
 
