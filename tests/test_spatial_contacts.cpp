@@ -170,6 +170,68 @@ TEST_CASE("a spatial contact's rows: sticking holds the frame, forces balance th
   }
 }
 
+TEST_CASE("a spatial KKT solve on a branching tree: both block rows of Eq. 17 hold, sticking and sliding",
+          "[contact][spatial]") {
+  // The floating 16-joint biped with a sole on each foot (two branches below one base) and a toe point, on an
+  // incline: the solve eliminates q̈ on each row's support path. Its result must satisfy both block rows of the
+  // bordered system, M q̈ + h + D q̇ = τ + Ĵᵀλ (Ĵᵀλ the reported contact torque) and J q̈ + γ = 0, and its
+  // wrenches must give that torque through the feet's frame Jacobians: sticking and sliding soles (Ĵ ≠ J), a sole
+  // with a point of the other foot.
+  Model model = load_urdf(std::string(HEELTOE_MODELS_DIR) + "/hernandez_biped/hernandez_biped.urdf", Base::Floating);
+  model.set_gravity(Vector3(0.0, 0.0, -kGravity));
+  Data data(model);
+  ContactSet set;
+  const int right = set.add_sole_rectangle(model, "right", "r_sole", -0.08, 0.12, -0.05, 0.05);
+  const int left = set.add_sole_rectangle(model, "left", "l_sole", -0.08, 0.12, -0.05, 0.05);
+  const int toe = set.add_point(model, "toe", "l_toe_sole", ContactSpace::Spatial);
+  ConstrainedDynamics solver(model, set);
+  const Ground ground = Ground::inclined(0.15, 0.7, 0.6);
+  const ContactState stick = ContactState::sticking_at(Vector3::Zero());
+  const ContactState slide_1 = ContactState::sliding_along(ground.plane(0).tangent1());
+  const ContactState slide_2 = ContactState::sliding_along(ground.plane(0).tangent2());
+  std::vector<ContactModes> cases(4, set.all_off());
+  cases[0][right] = stick, cases[0][left] = stick;
+  cases[1][right] = stick, cases[1][left] = slide_1;
+  cases[2][right] = slide_2, cases[2][left] = slide_1;
+  cases[3][right] = stick, cases[3][toe] = slide_2;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 16; ++trial) {
+    const ContactModes& modes = cases[trial % cases.size()];
+    INFO("trial " << trial << ": " << set.describe(modes));
+    const VectorX q = random_configuration(model, rng);
+    const int nv = model.nv();
+    VectorX v(nv), tau(nv);
+    for (int j = 0; j < nv; ++j) v[j] = u(rng), tau[j] = 5.0 * u(rng);
+    const VectorX ddq = solver.solve(data, q, v, tau, modes, ground);
+    REQUIRE(solver.rows() >= 6);
+    // The wrenches through the frame (or point) Jacobians at the contacts: Σ Jᵀ [τ; f] = Ĵᵀλ.
+    VectorX torque = VectorX::Zero(nv);
+    for (int i = 0; i < set.size(); ++i) {
+      if (!modes[i].active()) continue;
+      const Contact& c = set[i];
+      Matrix6X jac = Matrix6X::Zero(6, nv);
+      if (c.kind == ContactKind::Sole) {
+        frame_jacobian_from_kinematics(model, data, c.frame, ReferenceFrame::World, jac);
+      } else {
+        Matrix3X pj(3, nv);
+        point_jacobian_from_kinematics(model, data, c.body, c.placement.translation, pj);
+        jac.bottomRows<3>() = pj;
+      }
+      Vector6 wrench;
+      wrench << solver.force(i).torque, solver.force(i).force;
+      torque += jac.transpose() * wrench;
+    }
+    const double scale = 1.0 + solver.contact_torque().cwiseAbs().maxCoeff() + tau.cwiseAbs().maxCoeff();
+    CHECK((torque - solver.contact_torque()).cwiseAbs().maxCoeff() < 1e-9 * scale);
+    // Both block rows, with M, h from CRBA and RNEA afresh.
+    const VectorX residual = crba(model, data, q) * ddq + rnea(model, data, q, v, VectorX::Zero(nv)) +
+                             model.damping().cwiseProduct(v) - tau - solver.contact_torque();
+    CHECK(residual.cwiseAbs().maxCoeff() < 1e-9 * scale);
+    CHECK((solver.row_jacobian() * ddq + solver.row_bias()).cwiseAbs().maxCoeff() < 1e-9 * (1.0 + ddq.cwiseAbs().maxCoeff()));
+  }
+}
+
 TEST_CASE("a spatial KKT solve does not allocate", "[contact][spatial][allocations]") {
   // Sticking and sliding soles and points on an incline, with drift control: the rows go into the solver's workspaces.
   REQUIRE(test::AllocationCounter::available());

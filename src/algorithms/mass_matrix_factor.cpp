@@ -31,20 +31,41 @@ bool factor_mass_matrix(const std::vector<int>& parent, const MatrixX& mass, Row
   return true;
 }
 
-void solve_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& factor, double* x) {
-  const int n = static_cast<int>(parent.size());
+void solve_with_factor_transpose(const std::vector<int>& parent, const RowMatrixX& factor, double* x) {
   // Lᵀ y = x, leaves to root: y_i = x_i / L_ii, then x_j −= L_ij y_i over the ancestors j of i (Table 6.4).
+  const int n = static_cast<int>(parent.size());
   for (int i = n - 1; i >= 0; --i) {
     const double yi = x[i] / factor(i, i);
     x[i] = yi;
     for (int j = parent[i]; j >= 0; j = parent[j]) x[j] -= factor(i, j) * yi;
   }
-  // L z = y, root to leaves: z_i = (y_i − Σ_j L_ij z_j) / L_ii over the ancestors j of i.
+}
+
+void solve_with_factor(const std::vector<int>& parent, const RowMatrixX& factor, double* x) {
+  // L z = y, root to leaves: z_i = (y_i − Σ_j L_ij z_j) / L_ii over the ancestors j of i (Table 6.4).
+  const int n = static_cast<int>(parent.size());
   for (int i = 0; i < n; ++i) {
     double yi = x[i];
     for (int j = parent[i]; j >= 0; j = parent[j]) yi -= factor(i, j) * x[j];
     x[i] = yi / factor(i, i);
   }
+}
+
+void solve_with_factor_transpose_on_path(const std::vector<int>& parent, const RowMatrixX& factor, int last,
+                                         double* x) {
+  // The sweep of solve_with_factor_transpose over the path only: off the path x stays zero, so y_i = 0 there and
+  // nothing flows from it into its ancestors.
+  for (int i = last; i >= 0; i = parent[i]) {
+    const double yi = x[i] / factor(i, i);
+    x[i] = yi;
+    for (int j = parent[i]; j >= 0; j = parent[j]) x[j] -= factor(i, j) * yi;
+  }
+}
+
+void solve_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& factor, double* x) {
+  // M⁻¹ x = L⁻¹ (L⁻ᵀ x).
+  solve_with_factor_transpose(parent, factor, x);
+  solve_with_factor(parent, factor, x);
 }
 
 namespace {

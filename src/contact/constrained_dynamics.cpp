@@ -68,6 +68,12 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
   frame_jacobian_.setZero(6, nv);
   forces_.assign(contacts.size(), ContactForce());
   moment_friction_.assign(contacts.size(), 0.0);
+  contact_last_coordinate_.resize(contacts.size());
+  for (int i = 0; i < contacts.size(); ++i)
+    contact_last_coordinate_[i] = model.v_index(contacts[i].body) + model.joint_nv(contacts[i].body) - 1;
+  support_jacobian_.setZero(nv, capacity);
+  support_force_jacobian_.setZero(nv, capacity);
+  half_solved_force_.setZero(nv);
 }
 
 void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, const ContactModes& modes,
@@ -109,38 +115,20 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   nonlinear_effects_from_kinematics(model_, data, v);
   damping_torque_ = model_.damping().cwiseProduct(v);
   generalized_force_ = tau - data.nonlinear - damping_torque_;
-  free_acceleration_ = generalized_force_;
-  mass_factor_.solve_in_place(free_acceleration_);
 
-  // Constraint rows of the active contacts.
+  // Constraint rows of the active contacts, then q̈ and λ: unconstrained, or by the Schur complement of M in Eq. 17.
   assemble_rows(data, v, modes, ground, drift);
   const int m = rows_;
+  bool spatial = false;
+  for (int r = 0; r < m; ++r) spatial = spatial || contacts_[row_contact_[r]].spatial();
   if (m == 0) {
-    acceleration_ = free_acceleration_;
+    acceleration_ = generalized_force_;
+    mass_factor_.solve_in_place(acceleration_);
     contact_torque_.setZero();
     pivot_ratio_ = 1.0;
   } else {
-    // Schur complement of M in Eq. 17: A λ = c − J M⁻¹ f with A = J M⁻¹ Ĵᵀ, then q̈ = M⁻¹ f + M⁻¹ Ĵᵀ λ.
-    auto y = minv_force_jacobian_.leftCols(m);
-    y = force_jacobian_.topRows(m).transpose();
-    mass_factor_.solve_in_place(y);
-    operator_.resize(m, m);
-    operator_.noalias() = jacobian_.topRows(m).lazyProduct(y);
-    reduced_rhs_.resize(m);
-    reduced_rhs_.noalias() = jacobian_.topRows(m) * free_acceleration_;
-    reduced_rhs_ = rhs_.head(m) - reduced_rhs_;
-    lu_.setThreshold(singular_tolerance_);
-    lu_.compute(operator_);
-    const double largest = lu_.maxPivot();
-    double smallest = largest;
-    for (int k = 0; k < m; ++k) smallest = std::min(smallest, std::abs(lu_.matrixLU()(k, k)));
-    pivot_ratio_ = largest > 0.0 ? smallest / largest : 0.0;
-    if (lu_.rank() < m || !(largest > 0.0)) throw_singular(modes);
-    multipliers_.resize(m);
-    multipliers_ = lu_.solve(reduced_rhs_);
-    if (!multipliers_.allFinite()) throw_singular(modes);
-    acceleration_ = free_acceleration_;
-    acceleration_.noalias() += y * multipliers_;
+    if (spatial) eliminate_on_support_paths(modes);
+    else eliminate_dense(modes);
     contact_torque_.noalias() = force_jacobian_.topRows(m).transpose() * multipliers_;
   }
 
@@ -148,6 +136,79 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
   detail::fill_contact_forces(contacts_, modes, m, row_contact_.data(), row_kind_.data(), row_friction_.data(),
                               row_force_.data(), row_torque_.data(), multipliers_.data(), forces_, moment_friction_);
   return acceleration_;
+}
+
+void ConstrainedDynamics::eliminate_dense(const ContactModes& modes) {
+  // A λ = c − J M⁻¹ f with A = J M⁻¹ Ĵᵀ, then q̈ = M⁻¹ f + M⁻¹ Ĵᵀ λ, with the dense columns Y = M⁻¹ Ĵᵀ.
+  const int m = rows_;
+  free_acceleration_ = generalized_force_;
+  mass_factor_.solve_in_place(free_acceleration_);
+  auto y = minv_force_jacobian_.leftCols(m);
+  y = force_jacobian_.topRows(m).transpose();
+  mass_factor_.solve_in_place(y);
+  operator_.resize(m, m);
+  operator_.noalias() = jacobian_.topRows(m).lazyProduct(y);
+  reduced_rhs_.resize(m);
+  reduced_rhs_.noalias() = jacobian_.topRows(m) * free_acceleration_;
+  reduced_rhs_ = rhs_.head(m) - reduced_rhs_;
+  solve_multipliers(modes);
+  acceleration_ = free_acceleration_;
+  acceleration_.noalias() += y * multipliers_;
+}
+
+void ConstrainedDynamics::eliminate_on_support_paths(const ContactModes& modes) {
+  // M = Lᵀ L: A = Uᵀ W and J M⁻¹ f = Uᵀ z with U = L⁻ᵀ Jᵀ, W = L⁻ᵀ Ĵᵀ, z = L⁻ᵀ f (RBDA §6.5, Table 6.4).
+  const std::vector<int>& parent = mass_factor_.parents();
+  const RowMatrixX& factor = mass_factor_.factor();
+  const int m = rows_;
+  half_solved_force_ = generalized_force_;
+  solve_with_factor_transpose(parent, factor, half_solved_force_.data());
+  // U and W column by column on each row's path (W_r = U_r where Ĵ_r = J_r: every row but a sliding normal or moment).
+  for (int r = 0; r < m; ++r) {
+    const int last = contact_last_coordinate_[row_contact_[r]];
+    support_jacobian_.col(r) = jacobian_.row(r).transpose();
+    solve_with_factor_transpose_on_path(parent, factor, last, support_jacobian_.col(r).data());
+    if (force_jacobian_.row(r) == jacobian_.row(r)) {
+      support_force_jacobian_.col(r) = support_jacobian_.col(r);
+    } else {
+      support_force_jacobian_.col(r) = force_jacobian_.row(r).transpose();
+      solve_with_factor_transpose_on_path(parent, factor, last, support_force_jacobian_.col(r).data());
+    }
+  }
+  // A_rs = U_rᵀ W_s and c_r − U_rᵀ z, summed over row r's path (U_r is zero elsewhere).
+  operator_.setZero(m, m);
+  reduced_rhs_.resize(m);
+  for (int r = 0; r < m; ++r) {
+    double reduced = rhs_[r];
+    for (int i = contact_last_coordinate_[row_contact_[r]]; i >= 0; i = parent[i]) {
+      const double u = support_jacobian_(i, r);
+      reduced -= u * half_solved_force_[i];
+      for (int c = 0; c < m; ++c) operator_(r, c) += u * support_force_jacobian_(i, c);
+    }
+    reduced_rhs_[r] = reduced;
+  }
+  solve_multipliers(modes);
+  // q̈ = L⁻¹ (z + W λ), W λ on the rows' paths.
+  acceleration_ = half_solved_force_;
+  for (int c = 0; c < m; ++c)
+    for (int i = contact_last_coordinate_[row_contact_[c]]; i >= 0; i = parent[i])
+      acceleration_[i] += support_force_jacobian_(i, c) * multipliers_[c];
+  solve_with_factor(parent, factor, acceleration_.data());
+}
+
+void ConstrainedDynamics::solve_multipliers(const ContactModes& modes) {
+  // Full-pivoting LU of A; a pivot below the tolerance (or a non-finite λ) means the rows are singular.
+  const int m = rows_;
+  lu_.setThreshold(singular_tolerance_);
+  lu_.compute(operator_);
+  const double largest = lu_.maxPivot();
+  double smallest = largest;
+  for (int k = 0; k < m; ++k) smallest = std::min(smallest, std::abs(lu_.matrixLU()(k, k)));
+  pivot_ratio_ = largest > 0.0 ? smallest / largest : 0.0;
+  if (lu_.rank() < m || !(largest > 0.0)) throw_singular(modes);
+  multipliers_.resize(m);
+  multipliers_ = lu_.solve(reduced_rhs_);
+  if (!multipliers_.allFinite()) throw_singular(modes);
 }
 
 void ConstrainedDynamics::throw_singular(const ContactModes& modes) const {

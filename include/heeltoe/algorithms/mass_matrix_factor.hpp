@@ -25,6 +25,15 @@ namespace heeltoe {
 // pivot is not positive; solve_with_mass_factor replaces x (nv) by M⁻¹ x.
 bool factor_mass_matrix(const std::vector<int>& parent, const MatrixX& mass, RowMatrixX& factor);
 void solve_with_mass_factor(const std::vector<int>& parent, const RowMatrixX& factor, double* x);
+// The two halves of that solve (RBDA Table 6.4; M⁻¹ = L⁻¹ L⁻ᵀ): x ← L⁻ᵀ x (leaves to root), x ← L⁻¹ x (root to
+// leaves). solve_with_mass_factor is the one after the other, operation for operation.
+void solve_with_factor_transpose(const std::vector<int>& parent, const RowMatrixX& factor, double* x);
+void solve_with_factor(const std::vector<int>& parent, const RowMatrixX& factor, double* x);
+// x ← L⁻ᵀ x for an x that is zero outside the support path of coordinate `last` (`last` and its ancestors), such as
+// the transposed Jacobian row of a point on a body: the leaves-to-root sweep on that path only, O(d²) for its length
+// d instead of O(Σ_i d_i). L⁻ᵀ x is zero outside the path too, with the full sweep's values.
+void solve_with_factor_transpose_on_path(const std::vector<int>& parent, const RowMatrixX& factor, int last,
+                                         double* x);
 // X = M⁻¹ B for many right-hand sides at once, given and returned transposed: xt = Bᵀ on entry, Xᵀ on return
 // (k × nv, any k). The sweeps of solve_with_mass_factor, each step on a whole contiguous column of xt, so that they
 // run over the k right-hand sides in vector instructions.

@@ -12,8 +12,13 @@
 //
 // Solution method. M is symmetric positive definite, so the bordered matrix is nonsingular exactly when the m × m
 // operator A = J M⁻¹ Ĵᵀ is. The solver eliminates q̈ with a Cholesky factor of M (RBDA §6.5 / §11.1; the tree-sparse
-// factor of algorithms/mass_matrix_factor.hpp),
+// factor M = Lᵀ L of algorithms/mass_matrix_factor.hpp),
 // q̈ = M⁻¹(f + Ĵᵀλ), and solves A λ = c − J M⁻¹ f by full-pivoting LU (A is unsymmetric with sliding friction).
+// With spatial contacts the elimination runs on the rows' support paths: a row of a contact on body b is zero outside
+// the coordinates of b and its ancestors, and so is U = L⁻ᵀ Jᵀ (and W = L⁻ᵀ Ĵᵀ), so A = Uᵀ W, J M⁻¹ f = Uᵀ (L⁻ᵀ f)
+// and q̈ = L⁻¹ (L⁻ᵀ f + W λ) cost one sweep of the tree for f and one per row on its path alone, instead of a
+// sweep of the whole tree per row. Sagittal contacts keep the dense columns Y = M⁻¹ Ĵᵀ, A = J Y (the same
+// arithmetic as when the shipped scenarios' results were recorded, which stay equal bit for bit).
 // A rank below m (redundant rows such as a sole sticking together with its own heel point, or friction that makes
 // the rows conflict) throws SolverError naming the contacts involved instead of returning garbage.
 //
@@ -132,6 +137,12 @@ class ConstrainedDynamics {
  private:
   void assemble_rows(const Data& data, ConstVectorRef v, const ContactModes& modes, const Ground& ground,
                      const DriftControl& drift);
+  // The Schur complement of M for the m ≥ 1 active rows, leaving A, the multipliers and q̈: with dense columns
+  // M⁻¹ Ĵᵀ, or on the rows' support paths (the header's solution method).
+  void eliminate_dense(const ContactModes& modes);
+  void eliminate_on_support_paths(const ContactModes& modes);
+  // A's LU, its pivot ratio and λ = A⁻¹ reduced_rhs_; throws SolverError when A is singular.
+  void solve_multipliers(const ContactModes& modes);
   [[noreturn]] void throw_singular(const ContactModes& modes) const;
 
   const Model& model_;
@@ -153,7 +164,12 @@ class ConstrainedDynamics {
   bool factored_ = false;           // mass_factor_ holds the factor of factored_mass_ = M(factored_q_)
   VectorX factored_q_;              // (nq)
   MatrixX factored_mass_;           // (nv × nv)
-  MatrixX minv_force_jacobian_;     // Y = M⁻¹ Ĵᵀ (nv × max rows)
+  MatrixX minv_force_jacobian_;     // Y = M⁻¹ Ĵᵀ (nv × max rows; dense elimination)
+  // Support-path elimination: per contact, the last velocity coordinate of its body (its path is that coordinate and
+  // its ancestors); U = L⁻ᵀ Jᵀ, W = L⁻ᵀ Ĵᵀ (nv × max rows, zero off each row's path); L⁻ᵀ f (nv).
+  std::vector<int> contact_last_coordinate_;
+  MatrixX support_jacobian_, support_force_jacobian_;
+  VectorX half_solved_force_;
   VectorX free_acceleration_;       // M⁻¹ (τ − h − D q̇) (nv)
   VectorX acceleration_, contact_torque_, damping_torque_, generalized_force_;
   Matrix3X point_jacobian_;         // 3 × nv scratch
