@@ -73,6 +73,7 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
     contact_last_coordinate_[i] = model.v_index(contacts[i].body) + model.joint_nv(contacts[i].body) - 1;
   support_jacobian_.setZero(nv, capacity);
   support_force_jacobian_.setZero(nv, capacity);
+  support_jacobian_transposed_.setZero(capacity, nv);
   half_solved_force_.setZero(nv);
 }
 
@@ -175,18 +176,21 @@ void ConstrainedDynamics::eliminate_on_support_paths(const ContactModes& modes) 
       solve_with_factor_transpose_on_path(parent, factor, last, support_force_jacobian_.col(r).data());
     }
   }
-  // A_rs = U_rᵀ W_s and c_r − U_rᵀ z, summed over row r's path (U_r is zero elsewhere).
-  operator_.setZero(m, m);
+  // c_r − U_rᵀ z, and A's columns A_c = Σ_i W_ic (U_i·)ᵀ, both summed over a row's path (U_r, W_c are zero
+  // elsewhere); Uᵀ as a copy whose columns are contiguous over the rows.
   reduced_rhs_.resize(m);
   for (int r = 0; r < m; ++r) {
     double reduced = rhs_[r];
-    for (int i = contact_last_coordinate_[row_contact_[r]]; i >= 0; i = parent[i]) {
-      const double u = support_jacobian_(i, r);
-      reduced -= u * half_solved_force_[i];
-      for (int c = 0; c < m; ++c) operator_(r, c) += u * support_force_jacobian_(i, c);
-    }
+    for (int i = contact_last_coordinate_[row_contact_[r]]; i >= 0; i = parent[i])
+      reduced -= support_jacobian_(i, r) * half_solved_force_[i];
     reduced_rhs_[r] = reduced;
   }
+  auto ut = support_jacobian_transposed_.topRows(m);
+  ut = support_jacobian_.leftCols(m).transpose();
+  operator_.setZero(m, m);
+  for (int c = 0; c < m; ++c)
+    for (int i = contact_last_coordinate_[row_contact_[c]]; i >= 0; i = parent[i])
+      operator_.col(c) += support_force_jacobian_(i, c) * ut.col(i);
   solve_multipliers(modes);
   // q̈ = L⁻¹ (z + W λ), W λ on the rows' paths.
   acceleration_ = half_solved_force_;

@@ -44,13 +44,22 @@ int assemble_spatial_rows(const Model& model, const Data& data, ConstVectorRef v
     if (with_bias) bias.tail<3>() = point_bias_acceleration(model, data, v, c.body, c.placement.translation);
   }
   const Matrix3 rotation = body.rotation * c.placement.rotation;
-  // One row: its Jacobian a·J_v + b·J_ω (J_ω of soles only), its force column, the wrench of a unit multiplier.
+  // One row: its Jacobian a·J_v + b·J_ω (J_ω of soles only), its force column, the wrench of a unit multiplier;
+  // nonzero on the columns of the body's support path only, the only ones computed.
   auto row = [&](RowKind kind, const Vector3& linear, const Vector3& angular, double position, double coefficient,
                  const Vector3& force, const Vector3& torque) {
-    out.jacobian.row(r).noalias() = linear.transpose() * out.point_jacobian;
-    if (turns) out.jacobian.row(r).noalias() += angular.transpose() * out.frame_jacobian.topRows<3>();
-    out.force_jacobian.row(r).noalias() = force.transpose() * out.point_jacobian;
-    if (turns) out.force_jacobian.row(r).noalias() += torque.transpose() * out.frame_jacobian.topRows<3>();
+    out.jacobian.row(r).setZero();
+    out.force_jacobian.row(r).setZero();
+    for (int j = c.body; j > 0; j = model.parent(j))
+      for (int col = model.v_index(j); col < model.v_index(j) + model.joint_nv(j); ++col) {
+        const Vector3 velocity = out.point_jacobian.col(col);
+        out.jacobian(r, col) = linear.dot(velocity);
+        out.force_jacobian(r, col) = force.dot(velocity);
+        if (!turns) continue;
+        const Vector3 rotation_rate = out.frame_jacobian.col(col).head<3>();
+        out.jacobian(r, col) += angular.dot(rotation_rate);
+        out.force_jacobian(r, col) += torque.dot(rotation_rate);
+      }
     out.bias[r] = linear.dot(bias.tail<3>()) + angular.dot(bias.head<3>());
     out.position[r] = position;
     out.contact[r] = index;

@@ -169,6 +169,7 @@ class ConstrainedDynamics {
   // its ancestors); U = L⁻ᵀ Jᵀ, W = L⁻ᵀ Ĵᵀ (nv × max rows, zero off each row's path); L⁻ᵀ f (nv).
   std::vector<int> contact_last_coordinate_;
   MatrixX support_jacobian_, support_force_jacobian_;
+  MatrixX support_jacobian_transposed_;   // Uᵀ (max rows × nv)
   VectorX half_solved_force_;
   VectorX free_acceleration_;       // M⁻¹ (τ − h − D q̇) (nv)
   VectorX acceleration_, contact_torque_, damping_torque_, generalized_force_;
