@@ -74,6 +74,7 @@ ConstrainedDynamics::ConstrainedDynamics(const Model& model, const ContactSet& c
   support_jacobian_.setZero(nv, capacity);
   support_force_jacobian_.setZero(nv, capacity);
   support_jacobian_transposed_.setZero(capacity, nv);
+  column_path_.assign(capacity, -1);
   half_solved_force_.setZero(nv);
 }
 
@@ -164,20 +165,33 @@ void ConstrainedDynamics::eliminate_on_support_paths(const ContactModes& modes) 
   const int m = rows_;
   half_solved_force_ = generalized_force_;
   solve_with_factor_transpose(parent, factor, half_solved_force_.data());
-  // U and W column by column on each row's path (W_r = U_r where Ĵ_r = J_r: every row but a sliding normal or moment).
+  // U, W and Uᵀ hold nonzeros on the paths they were last filled on only: those entries are cleared first.
+  for (int r = 0; r < static_cast<int>(column_path_.size()); ++r) {
+    for (int i = column_path_[r]; i >= 0; i = parent[i])
+      support_jacobian_(i, r) = support_force_jacobian_(i, r) = support_jacobian_transposed_(r, i) = 0.0;
+    column_path_[r] = -1;
+  }
+  // U and W column by column on each row's path (W_r = U_r where Ĵ_r = J_r: every row but a sliding normal or
+  // moment), and Uᵀ's row r, whose columns are then contiguous over the rows.
   for (int r = 0; r < m; ++r) {
     const int last = contact_last_coordinate_[row_contact_[r]];
-    support_jacobian_.col(r) = jacobian_.row(r).transpose();
+    column_path_[r] = last;
+    bool same = true;
+    for (int i = last; i >= 0; i = parent[i]) {
+      support_jacobian_(i, r) = jacobian_(r, i);
+      support_force_jacobian_(i, r) = force_jacobian_(r, i);
+      same = same && jacobian_(r, i) == force_jacobian_(r, i);
+    }
     solve_with_factor_transpose_on_path(parent, factor, last, support_jacobian_.col(r).data());
-    if (force_jacobian_.row(r) == jacobian_.row(r)) {
-      support_force_jacobian_.col(r) = support_jacobian_.col(r);
+    if (same) {
+      for (int i = last; i >= 0; i = parent[i]) support_force_jacobian_(i, r) = support_jacobian_(i, r);
     } else {
-      support_force_jacobian_.col(r) = force_jacobian_.row(r).transpose();
       solve_with_factor_transpose_on_path(parent, factor, last, support_force_jacobian_.col(r).data());
     }
+    for (int i = last; i >= 0; i = parent[i]) support_jacobian_transposed_(r, i) = support_jacobian_(i, r);
   }
   // c_r − U_rᵀ z, and A's columns A_c = Σ_i W_ic (U_i·)ᵀ, both summed over a row's path (U_r, W_c are zero
-  // elsewhere); Uᵀ as a copy whose columns are contiguous over the rows.
+  // elsewhere).
   reduced_rhs_.resize(m);
   for (int r = 0; r < m; ++r) {
     double reduced = rhs_[r];
@@ -185,8 +199,7 @@ void ConstrainedDynamics::eliminate_on_support_paths(const ContactModes& modes) 
       reduced -= support_jacobian_(i, r) * half_solved_force_[i];
     reduced_rhs_[r] = reduced;
   }
-  auto ut = support_jacobian_transposed_.topRows(m);
-  ut = support_jacobian_.leftCols(m).transpose();
+  const auto ut = support_jacobian_transposed_.topRows(m);
   operator_.setZero(m, m);
   for (int c = 0; c < m; ++c)
     for (int i = contact_last_coordinate_[row_contact_[c]]; i >= 0; i = parent[i])

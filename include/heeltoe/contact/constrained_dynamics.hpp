@@ -170,6 +170,7 @@ class ConstrainedDynamics {
   std::vector<int> contact_last_coordinate_;
   MatrixX support_jacobian_, support_force_jacobian_;
   MatrixX support_jacobian_transposed_;   // Uᵀ (max rows × nv)
+  std::vector<int> column_path_;          // per column of U and W: the last coordinate of the path it is filled on
   VectorX half_solved_force_;
   VectorX free_acceleration_;       // M⁻¹ (τ − h − D q̇) (nv)
   VectorX acceleration_, contact_torque_, damping_torque_, generalized_force_;
