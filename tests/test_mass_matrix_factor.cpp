@@ -144,3 +144,45 @@ TEST_CASE("invert_with_mass_factor gives M⁻¹ on every tree and base, without 
     CHECK((mass * inverse - MatrixX::Identity(model.nv(), model.nv())).cwiseAbs().maxCoeff() < 1e-11);
   }
 }
+
+TEST_CASE("the factor's half sweeps: L⁻ᵀ then L⁻¹ is M⁻¹, and the sweep on a support path equals the full one",
+          "[dynamics][allocations]") {
+  // With L from the factor (its ancestor pattern, zeros elsewhere): Lᵀ (L⁻ᵀ x) = x and L (L⁻¹ y) = y against dense
+  // triangular products; for x zero outside the support path of a coordinate, the path-only sweep gives the full
+  // sweep's result, zero outside the path, without allocating.
+  std::mt19937 rng(23);
+  for (Base base : test::all_bases) {
+    INFO(test::base_name(base) << " base");
+    const Model model = test::branching_tree(base);
+    Data data(model);
+    const int n = model.nv();
+    const std::vector<int> parent = coordinate_parents(model);
+    RowMatrixX factor = RowMatrixX::Zero(n, n);
+    REQUIRE(factor_mass_matrix(parent, crba(model, data, random_configuration(model, rng)), factor));
+    MatrixX l = MatrixX::Zero(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j : ancestors(parent, i)) l(i, j) = factor(i, j);
+    const VectorX x = test::random_vector(n, rng, 2.0);
+    VectorX y = x;
+    solve_with_factor_transpose(parent, factor, y.data());
+    CHECK(test::relative_error(VectorX(l.transpose() * y), x) <= 1e-12);
+    VectorX z = y;
+    solve_with_factor(parent, factor, z.data());
+    CHECK(test::relative_error(VectorX(l * z), y) <= 1e-12);
+    VectorX both = x;
+    solve_with_mass_factor(parent, factor, both.data());
+    CHECK(both == z);
+    // Every coordinate's support path: x on the path only.
+    for (int last = 0; last < n; ++last) {
+      const std::vector<int> path = ancestors(parent, last);
+      VectorX on_path = VectorX::Zero(n);
+      for (int i : path) on_path[i] = x[i];
+      VectorX full = on_path, partial = on_path;
+      solve_with_factor_transpose(parent, factor, full.data());
+      CHECK(test::allocations_in([&] { solve_with_factor_transpose_on_path(parent, factor, last, partial.data()); }) == 0);
+      CHECK(partial == full);
+      for (int i = 0; i < n; ++i)
+        if (std::find(path.begin(), path.end(), i) == path.end()) CHECK(partial[i] == 0.0);
+    }
+  }
+}
