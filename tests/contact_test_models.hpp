@@ -77,4 +77,11 @@ inline Model lever(double length, double com_x, double mass = 2.0) {
   return b.build();
 }
 
+// The 2 kg box of models/box (0.5 × 0.2 × 0.2 m, its sole frame "bottom") on a floating base, gravity g along −z.
+inline Model floating_box(double g = 9.81) {
+  Model m = load_urdf(std::string(HEELTOE_MODELS_DIR) + "/box/box.urdf", Base::Floating);
+  m.set_gravity(Vector3(0.0, 0.0, -g));
+  return m;
+}
+
 }  // namespace heeltoe::test

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "heeltoe/scenarios/walk_run.hpp"
 #include "heeltoe/scenarios/walk_scenario_file.hpp"
 
 namespace test {
@@ -17,6 +19,18 @@ inline heeltoe::WalkScenario quiet_scenario(const std::string& name) {
   s.state_csv.clear();
   s.events_csv.clear();
   return s;
+}
+
+// Runs `s` (with `kind`), keeping every sample; the run's result in `run`.
+inline std::vector<heeltoe::WalkSample> samples_of(const heeltoe::WalkScenario& s, heeltoe::WalkRunResult& run,
+                                                   heeltoe::IntegratorKind kind = heeltoe::IntegratorKind::Cvode) {
+  heeltoe::WalkScenario scenario = s;
+  scenario.integrator.kind = kind;
+  std::vector<heeltoe::WalkSample> out;
+  heeltoe::WalkRunOptions options;
+  options.on_sample = [&](const heeltoe::WalkSample& sample) { out.push_back(sample); };
+  run = heeltoe::run_walk(scenario, options);
+  return out;
 }
 
 }  // namespace test

@@ -15,17 +15,15 @@
 #include "heeltoe/hybrid/contact_simulator.hpp"
 #include "allocation_counter.hpp"
 
+#include "contact_test_models.hpp"
+
 using namespace heeltoe;
 
 namespace {
 
 constexpr double kGravity = 9.81;
 
-Model floating_box() {
-  Model m = load_urdf(std::string(HEELTOE_MODELS_DIR) + "/box/box.urdf", Base::Floating);
-  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
-  return m;
-}
+Model floating_box() { return test::floating_box(kGravity); }
 
 // A run with every sample (regular ones and those around events) read back through the simulator.
 struct Run {

@@ -10,17 +10,7 @@
 #include "heeltoe/scenarios/walk_scenario_file.hpp"
 #include "shipped_scenario.hpp"
 
-namespace {
-
-std::vector<heeltoe::WalkSample> samples_of(const heeltoe::WalkScenario& s, heeltoe::WalkRunResult& run) {
-  std::vector<heeltoe::WalkSample> out;
-  heeltoe::WalkRunOptions options;
-  options.on_sample = [&](const heeltoe::WalkSample& sample) { out.push_back(sample); };
-  run = heeltoe::run_walk(s, options);
-  return out;
-}
-
-}  // namespace
+using test::samples_of;
 
 TEST_CASE("a box on an incline slides down at g (sin θ − K cos θ), or stays when K > tan θ", "[walker][robots]") {
   // Meriam and Kraige, Engineering Mechanics: Dynamics, §3/4: a block on an incline of angle θ with friction ratio K.

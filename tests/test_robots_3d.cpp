@@ -11,20 +11,7 @@
 #include "heeltoe/scenarios/walk_scenario_file.hpp"
 #include "shipped_scenario.hpp"
 
-namespace {
-
-std::vector<heeltoe::WalkSample> samples_of(const heeltoe::WalkScenario& s, heeltoe::WalkRunResult& run,
-                                            heeltoe::IntegratorKind kind = heeltoe::IntegratorKind::Cvode) {
-  heeltoe::WalkScenario scenario = s;
-  scenario.integrator.kind = kind;
-  std::vector<heeltoe::WalkSample> out;
-  heeltoe::WalkRunOptions options;
-  options.on_sample = [&](const heeltoe::WalkSample& sample) { out.push_back(sample); };
-  run = heeltoe::run_walk(scenario, options);
-  return out;
-}
-
-}  // namespace
+using test::samples_of;
 
 TEST_CASE("a box on a 3-D incline slides straight down the fall line at g (sin θ − K cos θ), or stays", "[walker][robots]") {
   const double ratio = GENERATE(0.824, 1.5);   // K / tan θ: the shipped K = 0.3 slides; 1.5 tan θ stays

@@ -13,17 +13,15 @@
 #include "heeltoe/contact/sole_polygon.hpp"
 #include "allocation_counter.hpp"
 
+#include "contact_test_models.hpp"
+
 using namespace heeltoe;
 
 namespace {
 
 constexpr double kGravity = 9.81;
 
-Model floating_box() {
-  Model m = load_urdf(std::string(HEELTOE_MODELS_DIR) + "/box/box.urdf", Base::Floating);
-  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
-  return m;
-}
+Model floating_box() { return test::floating_box(kGravity); }
 
 // The box resting flat on the plane of `ground` with its underside centred at the plane's point under the world
 // origin, turned by `yaw` about the plane's normal: q (nq).

@@ -158,15 +158,18 @@ void ContactSimulator::write_derivative(const double* x, double* xdot) const {
   }
 }
 
+bool ContactSimulator::touches_ground(int point, const std::vector<int>& closing) const {
+  // A point whose gap witness has just fired touches whatever its normal velocity after the impact: the integrator
+  // saw it head into the ground (a separation of rounding size after the impact map's release must not let it sink
+  // unguarded).
+  const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[point], ground_);
+  const bool closed = std::find(closing.begin(), closing.end(), point) != closing.end();
+  return k.gap <= tolerances_.touch_gap && (closed || std::abs(k.normal_velocity) <= tolerances_.touch_velocity);
+}
+
 std::vector<int> ContactSimulator::touching_contacts(const ContactModes& modes, const std::vector<int>& closing) const {
-  // A point touches when it is at the ground and not moving along its normal. A point whose gap witness has just
-  // fired touches whatever its normal velocity after the impact: the integrator saw it head into the ground (a
-  // separation of rounding size after the impact map's release must not let it sink unguarded).
-  auto touches = [&](int point) {
-    const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[point], ground_);
-    const bool closed = std::find(closing.begin(), closing.end(), point) != closing.end();
-    return k.gap <= tolerances_.touch_gap && (closed || std::abs(k.normal_velocity) <= tolerances_.touch_velocity);
-  };
+  // (The sagittal feet read the kinematics the caller left in data_; the spatial ones recompute them.)
+  auto touches = [&](int point) { return touches_ground(point, closing); };
   std::vector<int> touching;
   for (const Family& f : families_) {
     if (f.spatial) {

@@ -72,8 +72,8 @@ void ContactSimulator::add_active_spatial_witnesses(int c, const ContactState& s
     return;
   }
   // Sliding: the slip along û₀, its turn, and the boundaries in x of the ground region under the contact (its
-  // friction and plane change there), looked up a micrometre ahead along the slip so that a contact that has just
-  // crossed one belongs to the region beyond (the gap slack ahead, as for the sagittal contacts).
+  // friction and plane change there), looked up the policy's gap slack ahead along the slip so that a contact that
+  // has just crossed one belongs to the region beyond (as for the sagittal contacts).
   witnesses.push_back({WitnessKind::Slip, c});
   witnesses.push_back({WitnessKind::SlipTurn, c});
   const ContactKinematics k = contact_kinematics(model_, *data_, contact, ground_);
@@ -132,13 +132,9 @@ std::string ContactSimulator::describe_spatial(const Witness& w) const {
 
 void ContactSimulator::add_touching_spatial(const Family& family, const ContactModes& modes,
                                             const std::vector<int>& closing, std::vector<int>& touching) const {
-  // As for the sagittal feet: at the ground and not moving along its normal, or closing at its gap witness.
+  // As for the sagittal feet (touches_ground), on the kinematics at (q_, v_).
   forward_kinematics(model_, *data_, q_, v_);
-  auto touches = [&](int point) {
-    const ContactKinematics k = contact_kinematics(model_, *data_, contacts_[point], ground_);
-    const bool closed = std::find(closing.begin(), closing.end(), point) != closing.end();
-    return k.gap <= tolerances_.touch_gap && (closed || std::abs(k.normal_velocity) <= tolerances_.touch_velocity);
-  };
+  auto touches = [&](int point) { return touches_ground(point, closing); };
   if (family.point >= 0) {
     if (modes[family.point].active() || touches(family.point)) touching.push_back(family.point);
     return;

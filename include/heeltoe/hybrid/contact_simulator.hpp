@@ -178,6 +178,9 @@ class ContactSimulator : public HybridSystem {
   // them into edges and the sole).
   void add_touching_spatial(const Family& family, const ContactModes& modes, const std::vector<int>& closing,
                             std::vector<int>& touching) const;
+  // Whether a point contact touches the ground at the kinematics of data_: within the touch gap and not moving along
+  // the normal faster than the touch velocity, or a `closing` point (its gap witness fired) whatever its velocity.
+  bool touches_ground(int point, const std::vector<int>& closing) const;
   // Sliding in 3-D (spatial_witnesses.cpp): `modes` with each sliding spatial contact's û turned to the slip
   // direction at the state of data_ (solve_modes_; no allocation), and the re-anchoring of a turned slip.
   const ContactModes& with_current_slip(const ContactModes& modes);
