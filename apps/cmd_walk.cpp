@@ -25,8 +25,9 @@ namespace {
 const char* kWalkHelp =
     R"(usage: heeltoe walk [options]
 
-Runs a walking scenario of the 9-link biped (seed 001) through its contact phases and writes two CSV files:
-the state every sample interval and around every event, and the event log (docs/cli.md lists every column).
+Runs a scenario (any robot its file describes: the 9-link biped of seed 001, a box, a rod, a floating 3-D robot)
+through its contact phases and writes two CSV files: the state every sample interval and around every event, and
+the event log (docs/cli.md lists every column).
 
 options:
   --scenario FILE         scenario file (default: scenarios/maeba_walk.scn, the paper's walking run)

@@ -36,10 +36,10 @@ TEST_CASE("a box on a 3-D incline slides straight down the fall line at g (sin Î
     worst = std::max(worst, (p - p0 - 0.5 * a * t * t * fall).norm());
     worst_turn = std::max(worst_turn, (sample.q.segment<4>(3) - quat0).norm());
   }
-  // Measured 3.6e-9 m and 1.3e-9 with the shipped tolerances (rtol 1e-10, atol 1e-14); this error does not shrink
-  // steadily with CVODE's tolerances (docs/hybrid.md, "Known limits").
-  CHECK(worst < 1e-8);
-  CHECK(worst_turn < 1e-8);
+  // Measured 6.6e-12 m and 1e-16 with the shipped tolerances (rtol 1e-10, atol 1e-14; docs/results_robots.md has
+  // the error against both tolerances).
+  CHECK(worst < 1e-10);
+  CHECK(worst_turn < 1e-12);
   CHECK(run.events.empty());
   CHECK(run.phases.front() == (ratio < 1.0 ? "bottom:sliding~" : "bottom:sticking"));
 }
