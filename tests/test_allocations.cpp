@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include "allocation_counter.hpp"
+#include "heeltoe/contact/constrained_dynamics_derivatives.hpp"
+#include "heeltoe/contact/impact_derivatives.hpp"
 #include "test_models.hpp"
 
 using namespace heeltoe;
@@ -69,5 +71,33 @@ TEST_CASE("algorithms do not allocate once Data exists", "[allocations]") {
     CHECK(allocations_in([&] { kinetic_energy(model, data, q, v); }) == 0);
     CHECK(allocations_in([&] { potential_energy(model, data, q); }) == 0);
     CHECK(allocations_in([&] { total_momentum(model, data, q, v); }) == 0);
+  }
+}
+
+// The 3-D rows' derivatives (a sliding sole and a sliding edge, a sticking spatial point, drift on, an incline).
+TEST_CASE("3-D KKT and impact derivatives allocate nothing once built",
+          "[allocations][constrained_dynamics_derivatives][spatial]") {
+  REQUIRE(test::AllocationCounter::available());
+  const Model model = test::branching_tree(Base::Floating);
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "foot_sole", "foot", -0.1, 0.2, -0.05, 0.05);
+  const int hand = set.add_point(model, "hand", "forearm", ContactSpace::Spatial);
+  const int edge = set.index("foot_sole.toe");
+  std::mt19937 rng(3);
+  const VectorX q = random_configuration(model, rng);
+  const VectorX v = test::random_vector(model.nv(), rng), tau = test::random_vector(model.nv(), rng, 3.0);
+  const Ground ground = Ground::inclined(0.1, 0.3, 0.5);
+  const DriftControl drift = DriftControl::critically_damped(10.0);
+  Data data(model);
+  ConstrainedDynamicsDerivatives d(model, set);
+  ImpactDerivatives impact(model, set);
+  for (int member : {sole, edge}) {
+    ContactModes modes = set.all_off();
+    modes[member] = ContactState::sliding_along(ground.plane_under(Vector3::Zero()).tangent2());
+    modes[hand] = ContactState::sticking_at(Vector3::Zero());
+    d.compute(data, q, v, tau, modes, ground, drift);
+    impact.compute(data, q, v, modes, ground);
+    CHECK(allocations_in([&] { d.compute(data, q, v, tau, modes, ground, drift); }) == 0);
+    CHECK(allocations_in([&] { impact.compute(data, q, v, modes, ground); }) == 0);
   }
 }

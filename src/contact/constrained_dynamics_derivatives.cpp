@@ -31,15 +31,13 @@ void ConstrainedDynamicsDerivatives::compute(Data& data, ConstVectorRef q, Const
   const VectorX& ddq = solver_.solve(data, q, v, tau, modes, ground, drift);
   detail::RowStorage& rows = *rows_storage_;
   const int m = rows.assemble(model_, data, contacts_, modes, ground);
-  for (int r = 0; r < m; ++r) {
-    const ContactForce& f = solver_.force(rows.contact[r]);
-    multipliers_[r] = rows.kind[r] == RowKind::Normal ? f.normal : rows.kind[r] == RowKind::Tangential ? f.tangential : f.moment;
-  }
+  multipliers_.head(m) = solver_.row_multipliers();
   // ∂rnea/∂q, ∂rnea/∂v and M at a = q̈, then the rows' kinematic derivatives at (q, v, q̈) and the forces' torque.
   rnea_derivatives(model_, data, q, v, ddq);
   kinematics_->compute_motion(data, v, ddq);
-  kinematics_->row_derivatives(data, contacts_, m, rows.contact.data(), rows.kind.data());
-  kinematics_->torque_derivative(data, contacts_, solver_.forces());
+  kinematics_->row_derivatives(data, contacts_, modes, ground, m, rows.contact.data(), rows.kind.data());
+  kinematics_->torque_derivative(data, contacts_, modes, ground, solver_.forces(), m, rows.contact.data(),
+                                 rows.kind.data(), multipliers_.data());
   assemble_right_hand_sides(data, drift);
 
   // The bordered matrix once (as in the forward solve), then its three right-hand sides.
@@ -52,13 +50,13 @@ void ConstrainedDynamicsDerivatives::compute(Data& data, ConstVectorRef q, Const
 }
 
 void ConstrainedDynamicsDerivatives::assemble_right_hand_sides(const Data& data, const DriftControl& drift) {
-  // (K1), x = q: −∂rnea/∂q + ∂(Ĵᵀλ)/∂q over −∂(J q̈ + γ)/∂q − k_v ∂(J v)/∂q − k_p J.
+  // (K1), x = q: −∂rnea/∂q + ∂(Ĵᵀλ)/∂q over −∂(J q̈ + γ)/∂q − k_v ∂(J v)/∂q − k_p ∂C/∂q.
   const int m = solver_.rows();
   const DynamicsDerivatives& id = data.rnea_partials;
   const detail::ContactRowDerivatives& k = *kinematics_;
   acceleration_dq_ = k.torque_dq - id.d_dq;
   multipliers_dq_.topRows(m) = -k.acceleration_dq.topRows(m) - drift.velocity_gain * k.velocity_dq.topRows(m) -
-                               drift.position_gain * rows_storage_->jacobian.topRows(m);
+                               drift.position_gain * k.position_dq.topRows(m);
   // x = v: −∂rnea/∂v − D over −∂(J q̈ + γ)/∂v − k_v J.
   acceleration_dv_ = -id.d_dv;
   acceleration_dv_.diagonal() -= model_.damping();

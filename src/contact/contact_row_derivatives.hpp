@@ -14,7 +14,16 @@
 // derivatives follow by the product rule. A contact's world force f and moment n at p give τ_k = S_kᵀ F with
 // F = (n + p × f; f) for k on the support path of b, so at fixed (f, n)
 //   (R4) ∂τ_k/∂q_j = [B(k) in the subtree of B(j)] (S_j × S_k)ᵀ F + S_k,ωᵀ ((∂p/∂q_j) × f).
-// The rows are world components of these: Normal z of the point, Tangential x, Angle y of the body's rotation.
+// A row reads r = a·(point quantity) + b·(angular quantity) with world directions a, b (contact_set.hpp's tables):
+// sagittal rows a = z (Normal), x (Tangential), b = y (Angle); spatial rows a = n, t₁, t₂ and b = t₁, t₂, n of the
+// ground plane under the contact, held with the mode. One direction depends on q: a line's b = n × e, e the edge
+// direction (the sole's x axis x_s projected on the plane), so its rows add (∂b/∂q_j)·(ω or α); with P = I − n nᵀ,
+//   (R5) ∂e/∂q_j = E s_j,ω,  E = (I − e eᵀ) P [−x_s]× / |P x_s|,   ∂b/∂q_j = [n]× E s_j,ω,
+// and its force column's moment direction b + K ((e × û)·n) n moves by ([n]× E + K n (û × n)ᵀ E) s_j,ω, which the
+// contact torque's derivative adds at fixed multipliers. The position residuals' derivatives (Baumgarte's k_p term)
+// are exact for the spatial rows: ∂C/∂q_j = a·(∂p/∂q_j) + c·s_j,ω with c = z_s × (t × n) for a sole's roll and pitch
+// (C = t·(n × z_s)), n × x_s for a line's (C = −n·x_s), x_s × (c₁ t₂ − c₂ t₁)/(c₁² + c₂²) for the yaw
+// (C = atan2(c₂, c₁), c_k = t_k·x_s); sagittal rows keep ∂C/∂q = J (docs/conventions.md).
 #pragma once
 
 #include <vector>
@@ -33,16 +42,20 @@ class ContactRowDerivatives {
   // S, V and A in W from the body placements of the last forward_kinematics(q) and from (v, a) (R1–R3 need them).
   void compute_motion(const Data& data, ConstVectorRef v, ConstVectorRef a);
 
-  // For the first `rows` rows (their contact and kind), row by row: ∂(J q̇)/∂q into velocity_dq, ∂(J q̈ + γ)/∂q
-  // and ∂(J q̈ + γ)/∂v into acceleration_dq and acceleration_dv (each rows × nv), after compute_motion.
-  void row_derivatives(const Data& data, const ContactSet& contacts, int rows, const int* row_contact,
-                       const RowKind* row_kind);
+  // For the first `rows` rows (their contact and kind; the modes and the ground give a spatial row's directions),
+  // row by row: ∂(J q̇)/∂q into velocity_dq, ∂(J q̈ + γ)/∂q and ∂(J q̈ + γ)/∂v into acceleration_dq and
+  // acceleration_dv, ∂C/∂q into position_dq (each rows × nv), after compute_motion.
+  void row_derivatives(const Data& data, const ContactSet& contacts, const ContactModes& modes, const Ground& ground,
+                       int rows, const int* row_contact, const RowKind* row_kind);
 
-  // ∂(Σ_i J_iᵀ F_i)/∂q at fixed forces (R4), the generalised torque of every active contact's force, into
-  // torque_dq (nv × nv), after compute_motion.
-  void torque_derivative(const Data& data, const ContactSet& contacts, const std::vector<ContactForce>& forces);
+  // ∂(Σ_i J_iᵀ F_i)/∂q at fixed multipliers (R4; a line's moving moment direction, R5), the generalised torque of
+  // every active contact's force, into torque_dq (nv × nv), after compute_motion. `multipliers` are the first
+  // `rows` rows' λ.
+  void torque_derivative(const Data& data, const ContactSet& contacts, const ContactModes& modes,
+                         const Ground& ground, const std::vector<ContactForce>& forces, int rows,
+                         const int* row_contact, const RowKind* row_kind, const double* multipliers);
 
-  MatrixX velocity_dq, acceleration_dq, acceleration_dv;   // (max rows × nv)
+  MatrixX velocity_dq, acceleration_dq, acceleration_dv, position_dq;   // (max rows × nv)
   MatrixX torque_dq;                                       // (nv × nv)
 
  private:

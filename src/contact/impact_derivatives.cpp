@@ -64,8 +64,9 @@ void ImpactDerivatives::compute(Data& data, ConstVectorRef q, ConstVectorRef v_m
   rnea_derivatives(model_, data, q, zero_, jump_);
   velocity_dq_ = data.rnea_partials.d_dq - gravity_dq_;
   kinematics_->compute_motion(data, velocity_after_, zero_);
-  kinematics_->row_derivatives(data, contacts_, m, rows.contact.data(), rows.kind.data());
-  kinematics_->torque_derivative(data, contacts_, contact_impulses_);
+  kinematics_->row_derivatives(data, contacts_, modes, ground, m, rows.contact.data(), rows.kind.data());
+  kinematics_->torque_derivative(data, contacts_, modes, ground, contact_impulses_, m, rows.contact.data(),
+                                 rows.kind.data(), impulses_.data());
   // (I1): x = q and x = v⁻.
   velocity_dq_ = kinematics_->torque_dq - velocity_dq_;
   impulses_dq_.topRows(m) = -kinematics_->velocity_dq.topRows(m);

@@ -124,6 +124,9 @@ class ConstrainedDynamics {
   Eigen::VectorBlock<const VectorX> row_bias() const { return bias_.head(rows_); }
   int row_contact(int r) const { return row_contact_[r]; }
   RowKind row_kind(int r) const { return row_kind_[r]; }
+  // λ of the active rows (m), in row order: what the contact forces are made of (spatial rows: along their force
+  // and moment directions).
+  Eigen::VectorBlock<const RowVector> row_multipliers() const { return multipliers_.head(rows_); }
   // Smallest over largest |pivot| of the LU of A at the last solve (1 when m = 0): a cheap conditioning estimate.
   double pivot_ratio() const { return pivot_ratio_; }
 

@@ -9,10 +9,12 @@
 //   [ J    0  ] [ ∂λ ] = [ −∂(J q̈ + γ)/∂x |q̈ − k_v ∂(J v)/∂x − k_p ∂C/∂x        ]                  (K1)
 //
 // with ∂rnea/∂q, ∂rnea/∂v from rnea_derivatives at a = q̈ (gravity included), the contact rows' kinematic
-// derivatives at fixed (v, q̈) and the contact forces' torque at fixed λ (contact_row_derivatives.hpp, R1–R4), and
-// ∂C/∂q = J (a row's position residual moves with its velocity row: exact for the sagittal rows, whose pitch is an
-// angle about the fixed world y). Friction coefficients are those of the ground regions under the contacts,
-// constant within a region. (K1) is solved like the forward system: q̈-part eliminated with the tree-sparse factor
+// derivatives at fixed (v, q̈) and the contact forces' torque at fixed λ (contact_row_derivatives.hpp, R1–R5), and
+// ∂C/∂q: J for the sagittal rows (exact: their pitch is an angle about the fixed world y), the exact gradient of
+// each spatial row's residual (R5's table). Every row kind is covered: sagittal points and soles, spatial points,
+// soles (six rows sticking, three sliding), lines (edges) and corners, sticking or sliding along a held û.
+// Friction coefficients are those of the ground regions under the contacts, constant within a region; the planes
+// under the contacts, the slip directions û and the anchors are held. (K1) is solved like the forward system: q̈-part eliminated with the tree-sparse factor
 // of M, the m × m operator J M⁻¹ Ĵᵀ factored once by full-pivoting LU.
 //
 // Tangent-space convention: that of dynamics_derivatives.hpp and docs/conventions.md (∂/∂q along integrate(q, δ);
