@@ -5,7 +5,9 @@
 
 #include "allocation_counter.hpp"
 #include "heeltoe/contact/constrained_dynamics_derivatives.hpp"
+#include "heeltoe/contact/impact.hpp"
 #include "heeltoe/contact/impact_derivatives.hpp"
+#include "contact_test_models.hpp"
 #include "test_models.hpp"
 
 using namespace heeltoe;
@@ -100,4 +102,58 @@ TEST_CASE("3-D KKT and impact derivatives allocate nothing once built",
     CHECK(allocations_in([&] { d.compute(data, q, v, tau, modes, ground, drift); }) == 0);
     CHECK(allocations_in([&] { impact.compute(data, q, v, modes, ground); }) == 0);
   }
+}
+
+// The impact map's trials: each assignment solves Eq. 23/24 and is judged in workspaces sized with the map, so a
+// warm apply allocates for its set-up (candidate groups, the result) and its admissible assignments, not per
+// assignment tried. The planar biped, its right sole sticking: the left sole lands, then with one and two knees as
+// further candidates (each multiplies the assignments by four and adds one group's set-up); the box landing flat.
+TEST_CASE("the impact map allocates nothing per assignment tried", "[allocations][impact]") {
+  REQUIRE(test::AllocationCounter::available());
+  const Model model = test::maeba_biped();
+  Data data(model);
+  const ContactSet set = test::maeba_contacts(model);
+  ImpactMap impact(model, set);
+  const Ground ground(0.0, 0.5);
+  const VectorX q = test::maeba_standing(model, 0.35);
+  std::mt19937 rng(5);
+  VectorX v0 = test::random_vector(model.nv(), rng, 1.5);
+  v0.head<3>().setZero();
+  ContactModes before = set.all_off();
+  before[set.index("right_sole")] = ContactState::sticking(0.0);
+  std::vector<int> closing{set.index("left_sole")};
+  std::vector<int> counts, tried;
+  for (const char* extra : {"", "right_knee", "left_knee"}) {
+    if (*extra) closing.push_back(set.index(extra));
+    VectorX v = v0;
+    impact.apply(data, q, v, before, closing, ground);
+    v = v0;
+    counts.push_back(allocations_in([&] { impact.apply(data, q, v, before, closing, ground); }));
+    tried.push_back(impact.result().assignments_tried);
+    INFO(closing.size() << " closing: " << counts.back() << " allocations, " << tried.back() << " assignments");
+    CHECK(counts.back() < tried.back());
+  }
+  INFO("allocations " << counts[0] << ", " << counts[1] << ", " << counts[2] << " for " << tried[0] << ", "
+                      << tried[1] << ", " << tried[2] << " assignments");
+  CHECK(counts[2] - counts[1] < (tried[2] - tried[1]) / 10);
+  // The box landing flat: its sole, corners and edges (19 assignments), slip directions resolved in 3-D.
+  const Model box = test::floating_box();
+  Data box_data(box);
+  ContactSet box_set;
+  const int sole = box_set.add_sole_rectangle(box, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  ImpactMap box_impact(box, box_set);
+  VectorX box_q = box.neutral_configuration();
+  box_q[2] = 0.1;
+  VectorX box_v0(6);
+  box_v0 << 0.3, -0.2, 0.1, 0.5, 0.2, -1.0;
+  VectorX box_v = box_v0;
+  box_impact.apply(box_data, box_q, box_v, box_set.all_off(), {sole}, ground);
+  box_v = box_v0;
+  const std::vector<int> landing{sole};
+  const int box_count =
+      allocations_in([&] { box_impact.apply(box_data, box_q, box_v, box_set.all_off(), landing, ground); });
+  // Before the workspaces, 42 946: every solve of the slip directions' searches allocated its rows, its corner
+  // motions and its scratch; now the set-up's (about 70, as for the biped).
+  INFO("box: " << box_count << " allocations, " << box_impact.result().assignments_tried << " assignments");
+  CHECK(box_count < 100);
 }

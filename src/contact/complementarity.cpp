@@ -96,7 +96,14 @@ double spatial_complementarity_violation(const Contact& c, const ContactState& s
 }
 
 std::vector<char> held_partners(const ContactSet& contacts, int i, const ContactModes& modes) {
+  std::vector<char> held;
+  held_partners(contacts, i, modes, held);
+  return held;
+}
+
+void held_partners(const ContactSet& contacts, int i, const ContactModes& modes, std::vector<char>& held) {
   const Contact& c = contacts[i];
+  held.clear();
   // Whether corner k of a spatial sole rests on an active partner: itself, or an edge that ends at it.
   auto corner_held = [&](const Contact& sole, int k) {
     if (modes[k].active()) return true;
@@ -106,29 +113,38 @@ std::vector<char> held_partners(const ContactSet& contacts, int i, const Contact
   };
   if (c.kind == ContactKind::Line) {
     const bool sole = modes[c.sole].active();
-    return {static_cast<char>(sole || modes[c.corner_contacts[0]].active()),
-            static_cast<char>(sole || modes[c.corner_contacts[1]].active())};
+    held.push_back(static_cast<char>(sole || modes[c.corner_contacts[0]].active()));
+    held.push_back(static_cast<char>(sole || modes[c.corner_contacts[1]].active()));
+    return;
   }
   if (c.kind == ContactKind::Point) {
-    if (c.sole < 0) return {0};
+    held.push_back(0);
+    if (c.sole < 0) return;
     const Contact& sole = contacts[c.sole];
-    if (modes[c.sole].active()) return {1};
-    if (!c.spatial()) return {0};
+    if (modes[c.sole].active()) {
+      held[0] = 1;
+      return;
+    }
+    if (!c.spatial()) return;
     for (int e : sole.edge_contacts)
-      if (modes[e].active() && (contacts[e].corner_contacts[0] == i || contacts[e].corner_contacts[1] == i)) return {1};
-    return {0};
+      if (modes[e].active() && (contacts[e].corner_contacts[0] == i || contacts[e].corner_contacts[1] == i))
+        held[0] = 1;
+    return;
   }
-  if (!c.spatial()) return {static_cast<char>(modes[c.heel_contact].active()), static_cast<char>(modes[c.toe_contact].active())};
-  std::vector<char> held;
+  if (!c.spatial()) {
+    held.push_back(static_cast<char>(modes[c.heel_contact].active()));
+    held.push_back(static_cast<char>(modes[c.toe_contact].active()));
+    return;
+  }
   for (int k : c.corner_contacts) held.push_back(corner_held(c, k));
-  return held;
 }
 
 namespace {
 
 // û ← w(û)/|w(û)| from the frictionless trial until it settles (false: a w vanishes, or no settling).
-bool slip_fixed_point(ContactModes& modes, const std::vector<int>& open, const SlipMotion& motion, int iterations) {
-  std::vector<Vector3> w(modes.size(), Vector3::Zero());
+bool slip_fixed_point(ContactModes& modes, const std::vector<int>& open, const SlipMotion& motion, int iterations,
+                      std::vector<Vector3>& w) {
+  w.assign(modes.size(), Vector3::Zero());
   for (int i : open) modes[i].slip.setZero();
   for (int it = 0; it <= iterations; ++it) {
     if (!motion(modes, w)) return false;
@@ -147,8 +163,9 @@ bool slip_fixed_point(ContactModes& modes, const std::vector<int>& open, const S
 
 // One open direction û(φ) = cos φ t₁ + sin φ t₂: the roots of (û × w(û))·n with û·w > 0, bracketed on a grid of 72
 // angles and bisected to 1e-14 rad. The first root found.
-bool slip_angle_search(ContactModes& modes, int i, const Matrix3& basis, const SlipMotion& motion) {
-  std::vector<Vector3> w(modes.size(), Vector3::Zero());
+bool slip_angle_search(ContactModes& modes, int i, const Matrix3& basis, const SlipMotion& motion,
+                       std::vector<Vector3>& w) {
+  w.assign(modes.size(), Vector3::Zero());
   const auto residual = [&](double phi, double& along) {
     modes[i].slip = std::cos(phi) * basis.col(0) + std::sin(phi) * basis.col(1);
     if (!motion(modes, w)) return std::nan("");
@@ -183,18 +200,21 @@ bool slip_angle_search(ContactModes& modes, int i, const Matrix3& basis, const S
 }  // namespace
 
 bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts, const std::vector<Matrix3>& bases,
-                             const SlipMotion& motion, int iterations) {
-  std::vector<int> open;
+                             const SlipMotion& motion, int iterations, SlipScratch* scratch) {
+  SlipScratch local;
+  SlipScratch& work = scratch ? *scratch : local;
+  std::vector<int>& open = work.open;
+  open.clear();
   for (int i = 0; i < contacts.size(); ++i)
     if (contacts[i].spatial() && modes[i].mode == ContactMode::Sliding && modes[i].slip == Vector3::Zero())
       open.push_back(i);
   if (open.empty()) return true;
   // The fixed point first (exact in one step where friction keeps the motion's direction), then, for one open
   // direction, the search over its angle.
-  const ContactModes start = modes;
-  if (slip_fixed_point(modes, open, motion, iterations)) return true;
-  modes = start;
-  return open.size() == 1 && slip_angle_search(modes, open[0], bases[open[0]], motion);
+  work.start = modes;
+  if (slip_fixed_point(modes, open, motion, iterations, work.motion)) return true;
+  modes = work.start;
+  return open.size() == 1 && slip_angle_search(modes, open[0], bases[open[0]], motion, work.motion);
 }
 
 bool ranks_before(const RankedAssignment& a, const RankedAssignment& b) {
@@ -210,16 +230,20 @@ std::vector<RankedAssignment> enumerate_assignments(const ContactModes& base,
   std::vector<RankedAssignment> admissible;
   tried = 0;
   std::vector<int> choice(groups.size(), 0);
-  // Every choice of one option per group (odometer order), its members off but for the option's active one.
+  // Every choice of one option per group (odometer order), its members off but for the option's active one; one
+  // trial object for all (copied when admissible).
+  RankedAssignment trial;
   for (;;) {
     ++tried;
-    RankedAssignment trial;
     trial.modes = base;
+    trial.rows = trial.sticking = 0;
+    trial.cost = 0.0;
+    trial.solution = -1;
     for (const CandidateGroup& g : groups)
       for (int member : g.members) trial.modes[member] = ContactState::off();
     for (std::size_t g = 0; g < groups.size(); ++g)
       for (const auto& [contact, state] : groups[g].options[choice[g]].active) trial.modes[contact] = state;
-    if (evaluate(trial)) admissible.push_back(std::move(trial));
+    if (evaluate(trial)) admissible.push_back(trial);
     std::size_t g = 0;
     while (g < groups.size() && ++choice[g] == static_cast<int>(groups[g].options.size())) choice[g++] = 0;
     if (g == groups.size()) break;

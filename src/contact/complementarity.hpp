@@ -73,10 +73,14 @@ double spatial_complementarity_violation(const Contact& contact, const ContactSt
 // The motion of spatial contact `c` from the placements and twists of the last forward kinematics (and its
 // accelerations when `with_rates`: forward_kinematics(q, v, q̈)); at impulse level, the motion after the jump.
 ContactMotion spatial_motion(const Data& data, const Contact& c, const Ground& ground, bool with_rates);
+// The same into `out`, whose corner lists keep their capacity (no allocation once they have held a sole's corners).
+void spatial_motion(const Data& data, const Contact& c, const Ground& ground, bool with_rates, ContactMotion& out);
 
 // Which of a contact's ends are held by an active partner in `modes`: for a point, entry 0 (its sole is active);
 // for a sole, one entry per heel/toe (sagittal) or corner (spatial).
 std::vector<char> held_partners(const ContactSet& contacts, int contact, const ContactModes& modes);
+// The same into `out` (no allocation once it has held a sole's corners).
+void held_partners(const ContactSet& contacts, int contact, const ContactModes& modes, std::vector<char>& out);
 
 // Chooses û for the spatial sliding contacts of `modes` whose slip is zero (the enumeration's open direction) so
 // that Pfeiffer and Glocker's sliding law λ_T = −μ λ_N w/|w| holds (1996, §5.2), w the contact's tangential motion
@@ -87,8 +91,15 @@ std::vector<char> held_partners(const ContactSet& contacts, int contact, const C
 // Returns false when neither finds a direction (no sliding solution in that assignment, or several open directions
 // that the fixed point does not settle).
 using SlipMotion = std::function<bool(const ContactModes&, std::vector<Vector3>&)>;
+// Its scratch (the open contacts, the modes at the start, the motions w): a caller that resolves many assignments
+// passes one, which keeps its capacity (no allocation once sized).
+struct SlipScratch {
+  std::vector<int> open;
+  ContactModes start;
+  std::vector<Vector3> motion;
+};
 bool resolve_slip_directions(ContactModes& modes, const ContactSet& contacts, const std::vector<Matrix3>& bases,
-                             const SlipMotion& motion, int iterations = 100);
+                             const SlipMotion& motion, int iterations = 100, SlipScratch* scratch = nullptr);
 
 // One admissible assignment and its rank.
 struct RankedAssignment {

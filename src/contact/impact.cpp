@@ -8,6 +8,7 @@
 
 #include "complementarity.hpp"
 #include "constraint_rows.hpp"
+#include "row_storage.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/algorithms/mass_matrix.hpp"
 #include "heeltoe/contact/contact_kinematics.hpp"
@@ -16,21 +17,94 @@
 
 namespace heeltoe {
 
-namespace {
+namespace detail {
 
-// A trial assignment's outcome.
-struct Trial {
-  ContactModes modes;
-  VectorX v_plus;
-  VectorX multipliers;
-  detail::ConstraintRows rows;
-  double kinetic_energy = 0.0;
-  int rows_count = 0, sticking = 0;
+// The workspaces of one impact, sized once (no allocation per trial assignment): M and its factor, one trial's rows
+// and Schur system (Eq. 23/24 by elimination), v⁺, the impulses and the members' kinematics after the jump, and the
+// admissible solutions kept for the ranking (grown only past the most ever needed).
+class ImpactWorkspace {
+ public:
+  ImpactWorkspace(const Model& model, const ContactSet& contacts)
+      : rows(model, contacts), llt(model.nv()), minv_force_jacobian(model.nv(), RowStorage::capacity_for(contacts)) {
+    const int nv = model.nv(), n = contacts.size();
+    mass.setZero(nv, nv);
+    v_minus.setZero(nv);
+    v_plus.setZero(nv);
+    mass_times_v.setZero(nv);
+    impulses.assign(n, ContactForce());
+    moment_friction.assign(n, 0.0);
+    kinematics.assign(n, ContactKinematics());
+  }
+
+  // Eq. 23/24 for `modes` at the placements of q in data: (J M⁻¹ Ĵᵀ) Λ = −J v⁻, v⁺ = v⁻ + M⁻¹ Ĵᵀ Λ into v_plus and
+  // multipliers (false: the rows are singular).
+  bool solve(const Model& model, const Data& data, const ContactSet& contacts, const ContactModes& modes,
+             const Ground& ground) {
+    m = rows.assemble(model, data, contacts, modes, ground);
+    if (m == 0) {
+      multipliers.resize(0);
+      v_plus = v_minus;
+      return true;
+    }
+    auto y = minv_force_jacobian.leftCols(m);
+    y = llt.solve(rows.force_jacobian.topRows(m).transpose());
+    schur.resize(m, m);
+    schur.noalias() = rows.jacobian.topRows(m) * y;
+    lu.compute(schur);
+    lu.setThreshold(1e-10);
+    if (lu.rank() < m) return false;
+    rhs.resize(m);
+    rhs.noalias() = rows.jacobian.topRows(m) * v_minus;
+    rhs = -rhs;
+    multipliers = lu.solve(rhs);
+    v_plus.noalias() = y * multipliers;
+    v_plus += v_minus;
+    return true;
+  }
+
+  double kinetic_energy(const VectorX& v) {
+    mass_times_v.noalias() = mass * v;
+    return 0.5 * v.dot(mass_times_v);
+  }
+
+  // Keeps the current solution (v⁺, Λ, T) as admissible solution `index`.
+  void keep(int index, double energy) {
+    if (index == static_cast<int>(kept_velocity.size())) {
+      kept_velocity.emplace_back(v_plus.size());
+      kept_multipliers.emplace_back();
+      kept_energy.push_back(0.0);
+    }
+    kept_velocity[index] = v_plus;
+    kept_multipliers[index] = multipliers;
+    kept_energy[index] = energy;
+  }
+
+  RowStorage rows;
+  int m = 0;
+  MatrixX mass;                                        // M(q) (nv × nv)
+  Eigen::LLT<MatrixX> llt;                             // its factor
+  MatrixX minv_force_jacobian;                         // M⁻¹ Ĵᵀ (nv × capacity)
+  ConstrainedDynamics::RowMatrix schur;                // J M⁻¹ Ĵᵀ (m × m)
+  Eigen::FullPivLU<ConstrainedDynamics::RowMatrix> lu;
+  ConstrainedDynamics::RowVector rhs, multipliers;     // −J v⁻, Λ (m)
+  VectorX v_minus, v_plus, mass_times_v;               // (nv)
+  std::vector<ContactForce> impulses;                  // per contact
+  std::vector<double> moment_friction;                 // per contact (scratch)
+  std::vector<ContactKinematics> kinematics;           // per contact, after the jump
+  std::vector<VectorX> kept_velocity;                  // per admissible solution: v⁺ (nv)
+  std::vector<ConstrainedDynamics::RowVector> kept_multipliers;   // … its Λ
+  std::vector<double> kept_energy;                     // … its T(v⁺)
+  ContactMotion motion;                                // one member's motion after the jump (scratch)
+  std::vector<char> held;                              // its held partners (scratch)
+  SlipScratch slip;                                    // resolve_slip_directions' scratch
 };
 
-}  // namespace
+}  // namespace detail
 
-ImpactMap::ImpactMap(const Model& model, const ContactSet& contacts) : model_(model), contacts_(contacts) {}
+ImpactMap::ImpactMap(const Model& model, const ContactSet& contacts)
+    : model_(model), contacts_(contacts), workspace_(std::make_unique<detail::ImpactWorkspace>(model, contacts)) {}
+
+ImpactMap::~ImpactMap() = default;
 
 const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<VectorX> v, const ContactModes& before,
                                      const std::vector<int>& closing, const Ground& ground,
@@ -54,11 +128,14 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   const Ground impact_ground(regions);
 
   // Joint-space terms at q: M, its factor, T(v⁻).
-  const MatrixX mass = crba(model_, data, q);
-  const Eigen::LLT<MatrixX> llt(mass);
-  if (llt.info() != Eigen::Success) throw SolverError(std::string(function) + ": the mass matrix is not positive definite");
-  const VectorX v_minus = v;
-  const double energy_before = 0.5 * v_minus.dot(mass * v_minus);
+  detail::ImpactWorkspace& w = *workspace_;
+  w.mass = crba(model_, data, q);
+  w.llt.compute(w.mass);
+  if (w.llt.info() != Eigen::Success)
+    throw SolverError(std::string(function) + ": the mass matrix is not positive definite");
+  w.v_minus = v;
+  const VectorX& v_minus = w.v_minus;
+  const double energy_before = w.kinetic_energy(v_minus);
   forward_kinematics(model_, data, q);
   const std::vector<detail::CandidateGroup> groups = detail::candidate_groups(
       contacts_, candidate, options.friction, true, detail::sticking_states(contacts_, data, ground, before));
@@ -71,10 +148,8 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
     for (int member : g.members) members[member] = 1;
   auto kinematics_after = [&](const VectorX& vp) {
     forward_kinematics(model_, data, q, vp);
-    std::vector<ContactKinematics> k(n);
     for (int i = 0; i < n; ++i)
-      if (members[i]) k[i] = contact_kinematics(model_, data, contacts_[i], impact_ground);
-    return k;
+      if (members[i]) w.kinematics[i] = contact_kinematics(model_, data, contacts_[i], impact_ground);
   };
 
   const double mass_total = model_.total_mass(), weight = mass_total * model_.gravity().norm();
@@ -83,56 +158,49 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   tol.gap = std::numeric_limits<double>::infinity();   // every candidate touches the ground
   // One assignment: Eq. 23/24 by elimination, (J M⁻¹ Ĵᵀ) Λ = −J v⁻, v⁺ = v⁻ + M⁻¹ Ĵᵀ Λ; then the complementarity
   // conditions at impulse level on every member (forces in N s, motions after the jump) and T(v⁺) ≤ T(v⁻).
-  std::vector<Trial> solved;   // per admissible assignment, in the enumeration's order
-  // Eq. 23/24 for one assignment into t (false: its rows are singular).
-  const auto solve = [&](Trial& t) {
+  int solved = 0;   // admissible assignments kept in the workspace, in the enumeration's order
+  // Eq. 23/24 for one assignment into the workspace (false: its rows are singular).
+  const auto solve = [&](const ContactModes& modes) {
     forward_kinematics(model_, data, q);
-    t.rows = detail::constraint_rows(model_, data, contacts_, t.modes, impact_ground);
-    const int m = t.rows.size();
-    if (m > 0) {
-      const MatrixX y = llt.solve(t.rows.force_jacobian.transpose());
-      Eigen::FullPivLU<MatrixX> lu(t.rows.jacobian * y);
-      lu.setThreshold(1e-10);
-      if (lu.rank() < m) return false;
-      t.multipliers = lu.solve(-(t.rows.jacobian * v_minus));
-      t.v_plus = v_minus + y * t.multipliers;
-    } else {
-      t.multipliers.resize(0);
-      t.v_plus = v_minus;
-    }
-    return true;
+    return w.solve(model_, data, contacts_, modes, impact_ground);
   };
-  // The slip after the jump of the open spatial directions (resolve_slip_directions).
-  const auto slip_after = [&](const ContactModes& modes, std::vector<Vector3>& w) {
-    Trial t;
-    t.modes = modes;
-    if (!solve(t)) return false;
-    forward_kinematics(model_, data, q, t.v_plus);
+  // The slip after the jump of the open spatial directions (resolve_slip_directions); one std::function for all
+  // trials.
+  const detail::SlipMotion slip_after = [&](const ContactModes& modes, std::vector<Vector3>& slip) {
+    if (!solve(modes)) return false;
+    forward_kinematics(model_, data, q, w.v_plus);
     for (int i = 0; i < n; ++i)
-      if (members[i] && contacts_[i].spatial()) w[i] = detail::spatial_motion(data, contacts_[i], impact_ground, false).slip_vector;
+      if (members[i] && contacts_[i].spatial()) {
+        detail::spatial_motion(data, contacts_[i], impact_ground, false, w.motion);
+        slip[i] = w.motion.slip_vector;
+      }
     return true;
   };
   const auto evaluate = [&](detail::RankedAssignment& ranked) {
-    if (options.friction && !detail::resolve_slip_directions(ranked.modes, contacts_, bases, slip_after)) return false;
-    Trial t;
-    t.modes = ranked.modes;
-    if (!solve(t)) return false;
-    t.kinetic_energy = 0.5 * t.v_plus.dot(mass * t.v_plus);
-    if (t.kinetic_energy > energy_before + tol.force * std::max(1.0, energy_before)) return false;
-    const std::vector<ContactForce> impulses = detail::contact_forces(contacts_, t.modes, t.rows, t.multipliers);
-    const std::vector<ContactKinematics> k = kinematics_after(t.v_plus);
+    if (options.friction && !detail::resolve_slip_directions(ranked.modes, contacts_, bases, slip_after, 100, &w.slip))
+      return false;
+    if (!solve(ranked.modes)) return false;
+    const double energy_after = w.kinetic_energy(w.v_plus);
+    if (energy_after > energy_before + tol.force * std::max(1.0, energy_before)) return false;
+    detail::RowStorage& r = w.rows;
+    detail::fill_contact_forces(contacts_, ranked.modes, w.m, r.contact.data(), r.kind.data(), r.friction.data(),
+                                r.force.data(), r.torque.data(), w.multipliers.data(), w.impulses, w.moment_friction);
+    const std::vector<ContactForce>& impulses = w.impulses;
+    kinematics_after(w.v_plus);
+    const std::vector<ContactKinematics>& k = w.kinematics;
     for (int i = 0; i < n; ++i) {
       if (!members[i]) continue;
       const Contact& c = contacts_[i];
       if (c.spatial()) {
-        detail::ContactMotion motion = detail::spatial_motion(data, c, impact_ground, false);
+        detail::ContactMotion& motion = w.motion;
+        detail::spatial_motion(data, c, impact_ground, false, motion);
         if (!options.friction) motion.slip_vector.setZero();
         const Matrix3 rotation = contact_frame_rotation(c, data.body_placement[c.body], impact_ground);
-        if (detail::spatial_complementarity_violation(c, t.modes[i], impulses[i], motion, rotation,
-                                                      detail::held_partners(contacts_, i, t.modes), tol, weight,
-                                                      mass_total) > 0.0)
+        detail::held_partners(contacts_, i, ranked.modes, w.held);
+        if (detail::spatial_complementarity_violation(c, ranked.modes[i], impulses[i], motion, rotation, w.held, tol,
+                                                      weight, mass_total) > 0.0)
           return false;
-        if (t.modes[i].mode == ContactMode::Sticking) ++ranked.sticking;
+        if (ranked.modes[i].mode == ContactMode::Sticking) ++ranked.sticking;
         continue;
       }
       detail::ContactMotion motion;   // after the jump; rates zero at impulse level
@@ -140,18 +208,18 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
       motion.normal = k[i].normal_velocity;
       motion.heel_normal = k[i].heel_normal_velocity;
       motion.toe_normal = k[i].toe_normal_velocity;
-      const bool heel_held = c.kind == ContactKind::Sole ? t.modes[c.heel_contact].active()
-                                                         : c.sole >= 0 && t.modes[c.sole].active();
-      const bool toe_held = c.kind == ContactKind::Sole && t.modes[c.toe_contact].active();
-      if (detail::complementarity_violation(c, t.modes[i], impulses[i], motion, heel_held, toe_held, tol, weight,
+      const bool heel_held = c.kind == ContactKind::Sole ? ranked.modes[c.heel_contact].active()
+                                                         : c.sole >= 0 && ranked.modes[c.sole].active();
+      const bool toe_held = c.kind == ContactKind::Sole && ranked.modes[c.toe_contact].active();
+      if (detail::complementarity_violation(c, ranked.modes[i], impulses[i], motion, heel_held, toe_held, tol, weight,
                                             mass_total) > 0.0)
         return false;
-      if (t.modes[i].mode == ContactMode::Sticking) ++ranked.sticking;
+      if (ranked.modes[i].mode == ContactMode::Sticking) ++ranked.sticking;
     }
-    t.rows_count = ranked.rows = t.rows.size();
-    ranked.cost = t.kinetic_energy;   // the least kinetic energy after
-    ranked.solution = static_cast<int>(solved.size());
-    solved.push_back(std::move(t));
+    ranked.rows = w.m;
+    ranked.cost = energy_after;   // the least kinetic energy after
+    ranked.solution = solved;
+    w.keep(solved++, energy_after);
     return true;
   };
   int tried = 0;
@@ -165,32 +233,40 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
                       std::to_string(tried) + " assignments of the candidates " + names + " (before: [" +
                       contacts_.describe(before) + "])");
   }
-  Trial best = std::move(solved[ranked.front().solution]);
+  // The best: its modes, v⁺, Λ, and its rows again (at q, before a frictionless impact sets its slip directions).
+  ContactModes best_modes = ranked.front().modes;
+  const int best = ranked.front().solution;
+  const VectorX& best_v = w.kept_velocity[best];
+  forward_kinematics(model_, data, q);
+  const int best_rows = w.rows.assemble(model_, data, contacts_, best_modes, impact_ground);
 
   // Frictionless: a kept contact slides the way it moves after the jump.
   if (!options.friction) {
-    forward_kinematics(model_, data, q, best.v_plus);
+    forward_kinematics(model_, data, q, best_v);
     for (int i = 0; i < n; ++i) {
-      if (best.modes[i].mode != ContactMode::Sliding) continue;
+      if (best_modes[i].mode != ContactMode::Sliding) continue;
       if (contacts_[i].spatial()) {
         const Vector3 w = detail::spatial_motion(data, contacts_[i], ground, false).slip_vector;
-        best.modes[i].slip = w.norm() > options.tolerance ? Vector3(w.normalized())
+        best_modes[i].slip = w.norm() > options.tolerance ? Vector3(w.normalized())
                              : before[i].mode == ContactMode::Sliding ? before[i].slip : Vector3::Zero();
         continue;
       }
       const double slip = contact_kinematics(model_, data, contacts_[i], ground).slip_velocity;
       int direction = before[i].mode == ContactMode::Sliding ? before[i].slip_direction : 1;
       if (std::abs(slip) > options.tolerance) direction = slip > 0.0 ? 1 : -1;
-      best.modes[i].slip_direction = direction;
+      best_modes[i].slip_direction = direction;
     }
   }
 
   // The result.
-  v = best.v_plus;
+  v = best_v;
   result_ = ImpactResult();
-  result_.modes = best.modes;
-  const std::vector<ContactForce> impulses = detail::contact_forces(contacts_, best.modes, best.rows,
-                                                                    best.multipliers);
+  result_.modes = best_modes;
+  detail::RowStorage& r = w.rows;
+  detail::fill_contact_forces(contacts_, best_modes, best_rows, r.contact.data(), r.kind.data(), r.friction.data(),
+                              r.force.data(), r.torque.data(), w.kept_multipliers[best].data(), w.impulses,
+                              w.moment_friction);
+  const std::vector<ContactForce>& impulses = w.impulses;
   result_.impulses.resize(n);
   for (int i = 0; i < n; ++i) {
     ContactImpulse& p = result_.impulses[i];
@@ -201,11 +277,11 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
     p.toe = impulses[i].toe;
     p.force = impulses[i].force;
     p.torque = impulses[i].torque;
-    if ((before[i].active() || candidate[i]) && !best.modes[i].active()) result_.released.push_back(i);
+    if ((before[i].active() || candidate[i]) && !best_modes[i].active()) result_.released.push_back(i);
   }
   result_.kinetic_energy_before = energy_before;
-  result_.kinetic_energy_after = best.kinetic_energy;
-  result_.velocity_residual = best.rows.size() ? (best.rows.jacobian * best.v_plus).cwiseAbs().maxCoeff() : 0.0;
+  result_.kinetic_energy_after = w.kept_energy[best];
+  result_.velocity_residual = best_rows ? (r.jacobian.topRows(best_rows) * best_v).cwiseAbs().maxCoeff() : 0.0;
   result_.assignments_tried = tried;
   return result_;
 }

@@ -22,6 +22,7 @@
 // are never active together. Contacts that are not candidates end Off.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "heeltoe/algorithms/arguments.hpp"
@@ -30,6 +31,10 @@
 #include "heeltoe/model/data.hpp"
 
 namespace heeltoe {
+
+namespace detail {
+class ImpactWorkspace;
+}
 
 // Impulse of the ground on one contact over the impact (N s; zero if not active after the impact).
 struct ContactImpulse {
@@ -60,8 +65,12 @@ struct ImpactResult {
 
 class ImpactMap {
  public:
-  // The model and the contact set must outlive the map.
+  // The model and the contact set must outlive the map. Its workspaces (one trial's rows, Schur system, v⁺, forces and
+  // kinematics) are sized here: a trial assignment solves and is judged without allocating its own arrays.
   ImpactMap(const Model& model, const ContactSet& contacts);
+  ~ImpactMap();
+  ImpactMap(const ImpactMap&) = delete;
+  ImpactMap& operator=(const ImpactMap&) = delete;
 
   // Replaces v (nv) by v⁺ for the contacts `closing` (indices) at configuration q, given the modes before the
   // impact. Returns the chosen post-impact modes, impulses and energies. Throws SolverError if no admissible
@@ -75,6 +84,7 @@ class ImpactMap {
  private:
   const Model& model_;
   const ContactSet& contacts_;
+  std::unique_ptr<detail::ImpactWorkspace> workspace_;
   ImpactResult result_;
 };
 
