@@ -36,6 +36,8 @@ options:
   --integrator KIND       cvode (BDF with root finding, default) or fixed (linearly implicit Euler, fixed step)
   --rtol X, --atol X      CVODE tolerances
   --step H                fixed step (s), for --integrator fixed
+  --analytic-jacobian     CVODE: the KKT derivatives as the Newton Jacobian (planar and fixed bases) instead of
+                          CVODE's difference quotients (docs/benchmarks.md: its events and time)
   --allow-large           run even above 1e6 integration steps or 1e5 rows of the state file
   --quiet                 no progress on stderr and no summary on stdout
   --help                  this text
@@ -61,7 +63,7 @@ struct Override {
 
 // The command line, checked.
 struct WalkOptions {
-  bool help = false, quiet = false, allow_large = false;
+  bool help = false, quiet = false, allow_large = false, analytic_jacobian = false;
   std::string scenario_path = scenarios_dir() + "/maeba_walk.scn";
   std::string state_csv, events_csv, integrator;   // empty: the scenario's
   Override end, rtol, atol, step;
@@ -76,6 +78,7 @@ WalkOptions parse_walk(int argc, char** argv) {
     if (in.is("--help") || in.is("-h")) o.help = true;
     else if (in.is("--quiet")) o.quiet = true;
     else if (in.is("--allow-large")) o.allow_large = true;
+    else if (in.is("--analytic-jacobian")) o.analytic_jacobian = true;
     else if (in.is("--scenario")) o.scenario_path = in.text();
     else if (in.is("--end")) o.end = limited(in, walk_limits::kTime);
     else if (in.is("--state-csv")) o.state_csv = in.text();
@@ -130,6 +133,7 @@ WalkScenario prepare_walk(const WalkOptions& o) {
   if (o.rtol.given) in.rtol = o.rtol.value;
   if (o.atol.given) in.atol = o.atol.value;
   if (o.step.given) in.fixed_step = o.step.value;
+  if (o.analytic_jacobian) in.analytic_jacobian = true;
 
   // Outputs: regular files or absent, in existing folders, none an input, none shared.
   OutputPlan plan;

@@ -1,7 +1,7 @@
 // heeltoe_walk_timing: the speed of the walking simulator (docs/benchmarks.md, "The walking simulator").
 //
 //   heeltoe_walk_timing [--reps N] [--scenario FILE]... [--integrator cvode|fixed|both] [--out DIR]
-//                       [--no-csv] [--kkt-ms T] [--no-kkt] [--no-runs]
+//                       [--no-csv] [--kkt-ms T] [--no-kkt] [--no-runs] [--jacobian difference|analytic|both]
 //
 // Part 1, whole runs: every (scenario, integrator) pair is run N times by run_walk, the same call as `heeltoe walk`
 // (model loading, the simulation, the state and event CSV files written into DIR). The runs go in rounds (each round
@@ -85,12 +85,15 @@ options:
   --kkt-ms T           batch length of the KKT micro-timing (ms, default 5)
   --kkt-rounds R       rounds of the KKT micro-timing (default 31)
   --no-kkt, --no-runs  skip one part
+  --jacobian J         CVODE's Newton Jacobian: difference (CVODE's quotients, default), analytic (the KKT
+                       derivatives, IntegratorOptions::analytic_jacobian) or both (alternated within each round)
 )";
 
 // One (scenario, integrator) pair and its measurements.
 struct Cell {
   std::string path, name;
   IntegratorKind kind = IntegratorKind::Cvode;
+  bool analytic = false;   // CVODE with the analytic Jacobian
   std::vector<double> wall, cpu;
   WalkRunResult last;
 };
@@ -100,7 +103,9 @@ void time_runs(std::vector<Cell>& cells, int reps, const std::string& out, bool 
     for (Cell& cell : cells) {
       WalkScenario scenario = load_walk_scenario(cell.path);
       scenario.integrator.kind = cell.kind;
-      const std::string stem = out + "/" + scenario.name + "." + to_string(cell.kind);
+      scenario.integrator.analytic_jacobian = cell.analytic;
+      const std::string stem =
+          out + "/" + scenario.name + "." + to_string(cell.kind) + (cell.analytic ? ".analytic" : "");
       scenario.state_csv = csv ? stem + ".state.csv" : "";
       scenario.events_csv = csv ? stem + ".events.csv" : "";
       const double cpu_start = thread_cpu_seconds();
@@ -119,7 +124,8 @@ void time_runs(std::vector<Cell>& cells, int reps, const std::string& out, bool 
     const IntegratorStats& s = r.simulation.stats;
     const std::string end = r.turned_over ? "turnover" : r.succeeded ? "end time" : "failed: " + r.simulation.message;
     const double wall = median(cell.wall);
-    std::cout << "| " << cell.name << " | " << to_string(cell.kind) << " | " << fixed(r.simulation.time, 3)
+    std::cout << "| " << cell.name << " | " << to_string(cell.kind) << (cell.analytic ? " (analytic J)" : "") << " | "
+              << fixed(r.simulation.time, 3)
               << " s | " << end << " | " << fixed(wall, 4) << " [" << fixed(lowest(cell.wall), 4) << ", "
               << fixed(highest(cell.wall), 4) << "] | " << fixed(median(cell.cpu), 4) << " | " << s.steps << " | "
               << s.rhs_evaluations << " | " << s.guard_evaluations << " | " << s.jacobian_evaluations << " | "
@@ -287,7 +293,7 @@ void time_kkt(const std::string& walk_path, const std::string& feedback_path, do
 int main(int argc, char** argv) {
   const std::string scenarios = HEELTOE_SCENARIOS_DIR;
   std::vector<std::string> paths;
-  std::string integrator = "both", out = "heeltoe_walk_timing.out";
+  std::string integrator = "both", out = "heeltoe_walk_timing.out", jacobian = "difference";
   int reps = 7, kkt_rounds = 31;
   double kkt_ms = 5.0;
   bool csv = true, kkt = true, runs = true;
@@ -319,6 +325,8 @@ int main(int argc, char** argv) {
         kkt = false;
       } else if (arg == "--no-runs") {
         runs = false;
+      } else if (arg == "--jacobian") {
+        jacobian = value();
       } else {
         throw std::runtime_error("unknown option '" + arg + "' (see --help)");
       }
@@ -327,6 +335,8 @@ int main(int argc, char** argv) {
       throw std::runtime_error("--reps, --kkt-rounds and --kkt-ms must be positive");
     if (integrator != "cvode" && integrator != "fixed" && integrator != "both")
       throw std::runtime_error("--integrator must be cvode, fixed or both");
+    if (jacobian != "difference" && jacobian != "analytic" && jacobian != "both")
+      throw std::runtime_error("--jacobian must be difference, analytic or both");
     if (paths.empty()) paths = {scenarios + "/maeba_walk.scn", scenarios + "/maeba_walk_feedback.scn"};
     std::cout << "load average at the start: " << load_average() << "\n\n";
     if (runs) {
@@ -338,7 +348,12 @@ int main(int argc, char** argv) {
           Cell cell;
           cell.path = path;
           cell.kind = kind;
-          cells.push_back(cell);
+          for (bool analytic : {false, true}) {
+            if (analytic ? jacobian == "difference" : jacobian == "analytic") continue;
+            if (analytic && kind != IntegratorKind::Cvode) continue;
+            cell.analytic = analytic;
+            cells.push_back(cell);
+          }
         }
       time_runs(cells, reps, out, csv);
     }

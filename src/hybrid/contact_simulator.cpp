@@ -64,6 +64,13 @@ ContactSimulator::ContactSimulator(const Model& model, const ContactSet& contact
   tolerances_ = EventTolerances::derive(options.event_time_tolerance, options.zeno_window,
                                         model.total_mass() * model.gravity().norm());
   modes_ = sensed_ = solve_modes_ = contacts.all_off();
+  // The analytic Jacobian's workspaces where q̇ = v and every slip direction is held (sagittal contacts).
+  if (!floating_ && !spatial_sliding_possible_) {
+    derivatives_ = std::make_unique<ConstrainedDynamicsDerivatives>(model, contacts);
+    jacobian_data_ = std::make_unique<Data>(model);
+    for (VectorX* x : {&jacobian_q_, &jacobian_v_, &jacobian_tau_, &torque_step_}) x->setZero(nv_);
+    for (MatrixX* x : {&torque_dq_, &torque_dv_, &acceleration_dx_}) x->setZero(nv_, nv_);
+  }
 }
 
 ContactSimulator::~ContactSimulator() = default;

@@ -60,6 +60,19 @@ int root_callback(realtype t, N_Vector y, realtype* gout, void* user_data) {
   }
 }
 
+// CVODE's Jacobian hook: the system's ∂f/∂x into CVODE's dense (column-major) matrix.
+int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jacobian, void* user_data, N_Vector /*t1*/,
+                      N_Vector /*t2*/, N_Vector /*t3*/) {
+  auto* ctx = static_cast<CallbackContext*>(user_data);
+  try {
+    ctx->system->jacobian(t, N_VGetArrayPointer(y), SUNDenseMatrix_Data(jacobian));
+    return 0;
+  } catch (const Error& e) {
+    if (ctx->error.empty()) ctx->error = e.what();
+    return -1;
+  }
+}
+
 // CVODE's projection hook: corr = Π(y) − y.
 int projection_callback(realtype t, N_Vector ycur, N_Vector corr, realtype /*eps*/, N_Vector /*err*/,
                         void* user_data) {
@@ -137,6 +150,8 @@ SimulationResult simulate_cvode(HybridSystem& system, double t0, const std::vect
   s.matrix = SUNDenseMatrix(n, n, s.context);
   s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
   check_flag(CVodeSetLinearSolver(s.memory, s.solver, s.matrix), "CVodeSetLinearSolver");
+  if (options.analytic_jacobian && system.provides_jacobian())
+    check_flag(CVodeSetJacFn(s.memory, jacobian_callback), "CVodeSetJacFn");
   check_flag(CVodeSetMaxNumSteps(s.memory, options.max_internal_steps), "CVodeSetMaxNumSteps");
   if (options.max_step > 0.0) check_flag(CVodeSetMaxStep(s.memory, options.max_step), "CVodeSetMaxStep");
   check_flag(CVodeSetNoInactiveRootWarn(s.memory), "CVodeSetNoInactiveRootWarn");

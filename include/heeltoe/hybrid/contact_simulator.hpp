@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "heeltoe/contact/constrained_dynamics.hpp"
+#include "heeltoe/contact/constrained_dynamics_derivatives.hpp"
 #include "heeltoe/contact/impact.hpp"
 #include "heeltoe/contact/mode_selection.hpp"
 #include "heeltoe/contact/projection.hpp"
@@ -123,6 +124,11 @@ class ContactSimulator : public HybridSystem {
   void guards(double t, const double* x, double* g) override;
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
   bool project(double t, double* x) override;
+  // The KKT derivatives of the current mode (contact/constrained_dynamics_derivatives.hpp) with the controller's
+  // ∂τ/∂(q, v) by central differences (src/hybrid/contact_jacobian.cpp): for models whose q̇ = v (fixed and planar
+  // bases); a 3-D floating base (quaternion coordinates, slip directions that follow the slip) has none.
+  bool provides_jacobian() const override { return derivatives_ != nullptr; }
+  void jacobian(double t, const double* x, double* jacobian) override;
   // Accumulating impacts: Moreau's time-stepping through them (as Painlevé's rule), counted as a passage.
   ResetOutcome pass_accumulation(double t, double* x) override;
 
@@ -218,6 +224,10 @@ class ContactSimulator : public HybridSystem {
   std::unique_ptr<Data> data_;
   std::unique_ptr<ConstrainedDynamics> dynamics_;
   std::unique_ptr<ImpactMap> impact_;
+  std::unique_ptr<ConstrainedDynamicsDerivatives> derivatives_;   // the Jacobian's (none on a 3-D floating base)
+  std::unique_ptr<Data> jacobian_data_;                            // its workspace and the controller's there
+  VectorX jacobian_q_, jacobian_v_, jacobian_tau_, torque_step_;   // (nv each)
+  MatrixX torque_dq_, torque_dv_, acceleration_dx_;                // ∂τ/∂q, ∂τ/∂v, ∂q̈/∂τ · ∂τ/∂x (nv × nv)
   std::vector<Family> families_;
   int nq_ = 0, nv_ = 0;
   bool floating_ = false;   // a 3-D floating base: q̇ = configuration_rate(q, v), the quaternion kept unit

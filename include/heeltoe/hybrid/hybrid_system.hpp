@@ -115,6 +115,12 @@ class HybridSystem {
   // mode, and report time_advanced > 0 and a condition; or leave both untouched (time_advanced = 0: the run stops
   // as Zeno behaviour).
   virtual ResetOutcome pass_accumulation(double /*t*/, double* /*x*/) { return {}; }
+
+  // Optional: whether jacobian() gives ∂f_m/∂x of the current mode (else an integrator differences f_m).
+  virtual bool provides_jacobian() const { return false; }
+  // ∂f_m/∂x at (t, x) into `jacobian` (state_size()² values, column-major). Allocation-free; called only when
+  // provides_jacobian() (CVODE: IntegratorOptions::analytic_jacobian).
+  virtual void jacobian(double /*t*/, const double* /*x*/, double* /*jacobian*/) {}
 };
 
 }  // namespace heeltoe

@@ -90,6 +90,10 @@ struct IntegratorOptions {
   long max_jacobian_age = 150;       // steps a difference Jacobian is kept at most (CVodeSetJacEvalFrequency; CVODE's
                                      // own default is 51); CVODE forms one sooner when its Newton iteration fails
                                      // or the step size changes much, and after every reset (≥ 1)
+  bool analytic_jacobian = false;    // CVODE: the system's own Jacobian (HybridSystem::jacobian; ContactSimulator:
+                                     // the KKT derivatives, docs/hybrid.md) where it provides one, instead of
+                                     // CVODE's difference quotients. Off by default (docs/benchmarks.md: its events
+                                     // and wall time against the difference Jacobian)
 
   // Fixed step.
   double fixed_step = 0.002;         // h (s)

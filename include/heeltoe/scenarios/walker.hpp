@@ -67,6 +67,8 @@ class Walker : public HybridSystem {
   ResetOutcome reset(double t, double* x, const std::vector<int>& fired) override;
   bool project(double t, double* x) override { return simulator_->project(t, x); }
   ResetOutcome pass_accumulation(double t, double* x) override;
+  bool provides_jacobian() const override { return simulator_->provides_jacobian(); }
+  void jacobian(double t, const double* x, double* jacobian) override { simulator_->jacobian(t, x, jacobian); }
 
   // The current phase name and rear leg ("right"/"left"; "none" for a robot that is not the biped).
   std::string phase() const;
