@@ -10,8 +10,9 @@
 //   [ J    0  ] [ ∂Λ  ] = [ −∂(J v⁺)/∂q|_v⁺                          ]                              (I1)
 //
 // with w = v⁺ − v⁻ held, ∂(M w)/∂q = ∂rnea/∂q(q, 0, w) − ∂g/∂q (two rnea_derivatives calls), and the rows' and the
-// impulses' kinematic derivatives of contact_row_derivatives.hpp (R1, R4). The q-terms vanish in the directions
-// where q is not an argument (x = v⁻).
+// impulses' kinematic derivatives of contact_row_derivatives.hpp (R1, R4; an edge's turning rotation row, R5). The
+// q-terms vanish in the directions where q is not an argument (x = v⁻). Every row kind: sagittal and spatial points,
+// soles, edges and corners, sliding ones along their held direction.
 //
 // Which mode follows an impact is ImpactMap's choice; these are the derivatives of the map within that choice (the
 // choice is locally constant away from its switching surfaces). A frictionless impact is the same with a ground of
