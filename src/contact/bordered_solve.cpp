@@ -6,6 +6,8 @@ namespace heeltoe::detail {
 BorderedSolve::BorderedSolve(const Model& model, int max_rows) : mass_factor_(model) {
   const int rows = std::max(1, max_rows);
   minv_force_jacobian_.setZero(model.nv(), rows);
+  inverse_.setZero(model.nv(), model.nv());
+  product_.setZero(model.nv(), model.nv());
   reduced_.setZero(rows, std::max(1, model.nv()));
 }
 
@@ -15,10 +17,11 @@ bool BorderedSolve::factor(const MatrixX& mass, const MatrixX& jacobian, const M
   jacobian_ = &jacobian;
   rows_ = m;
   if (!mass_factor_.compute(mass)) return false;
+  invert_with_mass_factor(mass_factor_.parents(), mass_factor_.factor(), inverse_);
   if (m == 0) return true;
   auto y = minv_force_jacobian_.leftCols(m);
   y = force_jacobian.topRows(m).transpose();
-  mass_factor_.solve_in_place(y);
+  apply_inverse(y);
   operator_.resize(m, m);
   operator_.noalias() = jacobian.topRows(m).lazyProduct(y);
   lu_.setThreshold(tolerance);
@@ -29,7 +32,7 @@ bool BorderedSolve::factor(const MatrixX& mass, const MatrixX& jacobian, const M
 void BorderedSolve::solve(Eigen::Ref<MatrixX> top, Eigen::Ref<MatrixX> bottom) {
   // x = M⁻¹ top + Y y with y = A⁻¹ (bottom − J M⁻¹ top), column by column for y (fixed-capacity vectors).
   const int m = rows_;
-  mass_factor_.solve_in_place(top);
+  apply_inverse(top);
   if (m == 0) return;
   for (int start = 0; start < top.cols(); start += static_cast<int>(reduced_.cols())) {
     const int k = std::min<int>(static_cast<int>(reduced_.cols()), static_cast<int>(top.cols()) - start);
@@ -42,6 +45,16 @@ void BorderedSolve::solve(Eigen::Ref<MatrixX> top, Eigen::Ref<MatrixX> bottom) {
     }
   }
   top.noalias() += minv_force_jacobian_.leftCols(m) * bottom.topRows(m);
+}
+
+void BorderedSolve::apply_inverse(Eigen::Ref<MatrixX> x) {
+  if (x.cols() > product_.cols()) {
+    mass_factor_.solve_in_place(x);
+    return;
+  }
+  auto product = product_.leftCols(x.cols());
+  product.noalias() = inverse_ * x;
+  x = product;
 }
 
 }  // namespace heeltoe::detail

@@ -1,6 +1,9 @@
 // Internal: the bordered matrix [M −Ĵᵀ; J 0] of one contact mode, factored once and applied to many right-hand sides
 // (the derivatives of the KKT dynamics and of the impact map). M is eliminated with its tree-sparse factor (RBDA
 // §6.5), the m × m Schur operator A = J M⁻¹ Ĵᵀ is factored by full-pivoting LU, as in ConstrainedDynamics::solve.
+// The right-hand sides come by the nv columns (3 nv for the KKT derivatives): M⁻¹ is formed once from the factor
+// (invert_with_mass_factor) and applied as one dense product per block, instead of the factor's two sweeps per
+// column (57 % of the derivatives' time on Talos before; as aba_derivatives does).
 // Workspaces are sized at construction; factor and solve do not allocate.
 #pragma once
 
@@ -25,7 +28,12 @@ class BorderedSolve {
  private:
   const MatrixX* jacobian_ = nullptr;
   int rows_ = 0;
+  // x ← M⁻¹ x (nv × k): a dense product with M⁻¹ where k ≤ nv, the factor's sweeps otherwise.
+  void apply_inverse(Eigen::Ref<MatrixX> x);
+
   MassMatrixFactor mass_factor_;
+  MatrixX inverse_;                            // M⁻¹ (nv × nv)
+  MatrixX product_;                            // scratch of apply_inverse (nv × nv)
   MatrixX minv_force_jacobian_;                // Y = M⁻¹ Ĵᵀ (nv × max rows)
   ConstrainedDynamics::RowMatrix operator_;    // A = J Y
   Eigen::FullPivLU<ConstrainedDynamics::RowMatrix> lu_;
