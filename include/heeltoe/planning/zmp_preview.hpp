@@ -67,7 +67,9 @@ class ZmpPreview {
   double riccati_residual_ = 0.0;
 };
 
-// The whole plan for a reference sampled at T from k = 0 (the last value held beyond its end), from `start`: the CoM
+// The whole plan for a reference sampled at T from k = 0 (a plan from rest needs the reference constant over the
+// first N T: a change within the preview at k = 0 kicks the jerk at once, the ZMP leaving the reference by several
+// cm within a few steps) (the last value held beyond its end), from `start`: the CoM
 // states and ZMPs at k = 0 … reference.size() − 1.
 struct CartTablePlan {
   std::vector<Eigen::Vector3d> com;   // (c, ċ, c̈) per sample

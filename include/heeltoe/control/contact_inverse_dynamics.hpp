@@ -1,0 +1,73 @@
+// Contact-consistent inverse dynamics for a robot on an unactuated (floating) base: the joint torques that give a
+// desired acceleration with the active contacts held (docs/toe_walking.md, "Tracking").
+//
+// Given q̈_d (nv, the base's six coordinates included), the contacts' rows J (m × nv) and biases γ = J̇ q̇ at (q, v):
+//
+//   q̈ = q̈_d − Jᵀ (J Jᵀ)⁻¹ (J q̈_d + γ + k_v J v)        the nearest q̈ that keeps the contacts (J q̈ = −γ − k_v J v)
+//   λ = W J_b (J_bᵀ W J_b + μ I)⁻¹ (M_b q̈ + h_b + D_b q̇)  the contact wrenches of least weighted norm that carry
+//                                                        the base: min Σ f² + Σ (n / ρ)² over the rows
+//   τ = Sᵀ [M q̈ + h + D q̇ − Jᵀ λ]                         the joints' rows (the base's entries zero)
+//
+// with J_b the rows' base columns (m × 6), W = diag(1 on the force rows, ρ² on the moment rows) and
+// μ = 1e-15 tr(J_bᵀ W J_b) / 6 (so that lines and points, whose rows cannot carry every base wrench, get the
+// least-squares λ). The length ρ (moment_length, 1 cm by default) prices a sole's moment as the force that would
+// make it 1 cm away: the base's moments are then carried by the feet's force differences, each sole's centre of
+// pressure stays near its frame's origin (under the ankle), and the CoP bounds hold while the plan's ZMP is inside
+// the support. (Plain least norm, ρ = 1 m, would put a lateral moment into the soles' roll moments — a robot
+// whose feet are 0.15 m apart tips both feet onto an edge at once.) The rows are those of ConstrainedDynamics (the same J,
+// γ and drift gain k_v as the simulator's KKT solve), so with λ in the range of the rows the forward dynamics of τ
+// returns q̈ and λ (the KKT solution is unique): the projection of Righetti et al., "Optimal distribution of contact
+// forces with inverse-dynamics control", IJRR 32(3), 2013, with the least-norm distribution in place of their
+// weighting. It imposes no centre of pressure or friction bound (no QP): the plan keeps the ZMP inside the
+// support (planning/zmp_preview.hpp). Consistent for sticking contacts (a sliding contact's friction is not in J).
+//
+// Workspaces are sized at construction; torque() does not allocate. Floating base only (the base's six velocity
+// coordinates first).
+#pragma once
+
+#include <Eigen/Cholesky>
+
+#include "heeltoe/contact/constrained_dynamics.hpp"
+
+namespace heeltoe {
+
+class ContactInverseDynamics {
+ public:
+  // Throws ArgumentError unless the model's first joint is a 3-D floating base.
+  // moment_length ρ (m, > 0).
+  ContactInverseDynamics(const Model& model, const ContactSet& contacts, const DriftControl& drift = {},
+                         double moment_length = 0.01);
+
+  // τ (nv; zero on the base) for the desired acceleration at (q, v) with the active contacts of `modes`. Leaves the
+  // kinematics at (q, v) in `data`. Throws SolverError when the active rows are redundant (ConstrainedDynamics).
+  const VectorX& torque(Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef desired_acceleration,
+                        const ContactModes& modes, const Ground& ground);
+
+  const VectorX& acceleration() const { return acceleration_; }   // the projected q̈ of the last call (nv)
+  // The wrenches of the last call (first rows() entries), in ConstrainedDynamics' row order.
+  Eigen::VectorBlock<const ConstrainedDynamics::RowVector> multipliers() const {
+    return multipliers_.head(rows_);
+  }
+  int rows() const { return rows_; }
+
+ private:
+  const Model& model_;
+  DriftControl drift_;
+  double moment_length_;
+  ConstrainedDynamics rows_solver_;
+  int rows_ = 0;
+  VectorX zero_torque_;     // (nv)
+  VectorX acceleration_;    // (nv)
+  VectorX torque_;          // (nv)
+  VectorX scratch_;         // q̈_d + k_v v (nv)
+  VectorX base_force_;      // M q̈ + h + D q̇ (nv)
+  ConstrainedDynamics::RowMatrix gram_;           // J Jᵀ (m × m)
+  ConstrainedDynamics::RowVector residual_;       // J q̈_d + γ + k_v J v (m)
+  ConstrainedDynamics::RowVector multipliers_;    // λ (m)
+  ConstrainedDynamics::RowVector row_weight_;     // W's diagonal (m)
+  Eigen::Matrix<double, Eigen::Dynamic, 6, 0, ConstrainedDynamics::kMaxActiveRows, 6> weighted_base_;   // W J_b
+  Eigen::LDLT<ConstrainedDynamics::RowMatrix> gram_factor_;
+  Eigen::LDLT<Matrix6> base_factor_;
+};
+
+}  // namespace heeltoe

@@ -1,0 +1,190 @@
+// Contact-consistent inverse dynamics and tracking on the toe biped (control/contact_inverse_dynamics.hpp,
+// control/contact_tracking.hpp, docs/toe_walking.md): the torques reproduce the desired acceleration (projected onto
+// the contacts) through the simulator's own KKT solve on random states, without allocating; and the robot shifts its
+// weight toward its left foot and back along a CoM planned by ZMP preview, on both rear soles, without an event.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "heeltoe/heeltoe.hpp"
+#include "heeltoe/algorithms/center_of_mass.hpp"
+#include "heeltoe/contact/projection.hpp"
+#include "heeltoe/contact/sole_polygon.hpp"
+#include "heeltoe/control/contact_tracking.hpp"
+#include "heeltoe/hybrid/contact_simulator.hpp"
+#include "heeltoe/planning/gait_ik.hpp"
+#include "heeltoe/planning/toe_biped_stance.hpp"
+#include "heeltoe/planning/zmp_preview.hpp"
+
+using namespace heeltoe;
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+Model hernandez() {
+  Model m = load_urdf(HEELTOE_MODELS_DIR "/hernandez_biped/hernandez_biped.urdf", Base::Floating);
+  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
+  return m;
+}
+
+// The standing posture with the waist moved by `shift` (world, the waist level) and each leg's joints by the
+// closed-form IK that keeps its ankle where it stands.
+VectorX shifted_posture(const Model& model, const VectorX& standing, const Vector3& shift, double toe_up) {
+  Data data(model);
+  forward_kinematics(model, data, standing);
+  VectorX q = standing;
+  q.head<3>() += shift;
+  const BipedLegs legs;
+  const LegGeometry leg;
+  for (int side = 0; side < 2; ++side) {
+    const Frame& ankle = model.frame(model.frame_index(side == 0 ? legs.right_ankle : legs.left_ankle));
+    const Vector3 a = data.body_placement[ankle.body].act_point(ankle.placement.translation);
+    const Vector3 hip = q.head<3>() + Vector3(0.0, side == 0 ? -leg.hip_lateral : leg.hip_lateral, 0.0);
+    const LegIk ik = leg_ik_flat_foot(leg, a - hip);
+    const std::vector<std::string>& names = side == 0 ? legs.right : legs.left;
+    for (int k = 0; k < 8; ++k) q[model.q_index(names[k])] = ik.q[k];
+    q[model.q_index(names[7])] = toe_up;
+  }
+  return q;
+}
+
+std::string event_log(const ContactSimulator& sim) {
+  std::ostringstream out;
+  for (const ContactEvent& e : sim.events()) {
+    out << e.time << ":";
+    for (const Witness& w : e.fired) out << " [" << sim.describe(w) << "]";
+    out << " -> " << sim.contacts().describe(e.after) << "; ";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+TEST_CASE("contact inverse dynamics: the simulator's KKT solve of its torques returns the projected acceleration, "
+          "on random states, without allocating", "[control][contact_tracking][toe_biped]") {
+  const Model model = hernandez();
+  const ToeBipedFeet feet = toe_biped_feet(model);
+  const Ground ground(0.0, 0.6);
+  ContactInverseDynamics id(model, feet.set);
+  ConstrainedDynamics forward(model, feet.set);
+  Data data(model), check(model);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  // Double support on the rear soles; one rear sole; a rear sole and the other foot's toe sole (heel off).
+  const std::vector<std::vector<int>> stances = {
+      {feet.rear[0], feet.rear[1]}, {feet.rear[0]}, {feet.rear[1], feet.toe[0]}};
+  for (const std::vector<int>& stance : stances)
+    for (int trial = 0; trial < 5; ++trial) {
+      VectorX q = toe_biped_standing(model, ToeBipedStance{}), v(model.nv()), desired(model.nv());
+      for (int i = 7; i < model.nq(); ++i) q[i] += 0.2 * normal(rng);
+      for (int i = 0; i < model.nv(); ++i) v[i] = 0.5 * normal(rng), desired[i] = 3.0 * normal(rng);
+      ContactModes modes = feet.set.all_off();
+      for (int c : stance) modes[c] = ContactState::sticking_at(Vector3::Zero());
+      const VectorX tau = id.torque(data, q, v, desired, modes, ground);
+      CHECK(tau.head<6>().norm() == 0.0);
+      const VectorX& qdd = forward.solve(check, q, v, tau, modes, ground);
+      const double scale = 1.0 + id.acceleration().norm();
+      INFO("stance of " << stance.size() << " soles, trial " << trial);
+      CHECK((qdd - id.acceleration()).norm() < 1e-9 * scale);
+      // The projected acceleration keeps the contacts and is the nearest to q̈_d that does.
+      CHECK((forward.row_jacobian() * qdd + forward.row_bias()).norm() < 1e-9 * scale);
+      const VectorX change = id.acceleration() - desired;
+      const Eigen::MatrixXd j = forward.row_jacobian();
+      const Eigen::MatrixXd null_space = Eigen::FullPivLU<Eigen::MatrixXd>(j).kernel();
+      CHECK((null_space.transpose() * change).norm() < 1e-9 * (1.0 + desired.norm()));
+      if (trial == 0) {
+        REQUIRE(test::AllocationCounter::available());
+        CHECK(test::allocations_in([&] { id.torque(data, q, v, desired, modes, ground); }) == 0);
+      }
+    }
+}
+
+TEST_CASE("the toe biped shifts its weight toward its left foot and back along a CoM planned by ZMP preview, on "
+          "its rear soles, without an event", "[hybrid][spatial][simulator][contact_tracking][toe_biped]") {
+  const Model model = hernandez();
+  ToeBipedFeet feet = toe_biped_feet(model);
+  const Ground ground(0.0, 0.6);
+  const ToeBipedStance stance;
+  VectorX q0 = toe_biped_standing(model, stance), v0 = VectorX::Zero(model.nv());
+  Data data(model);
+  const Vector3 com0 = center_of_mass(model, data, q0);
+  // The lateral ZMP: 2 s centred (a lead-in longer than the 1.6 s preview, so that the plan starts at rest: with
+  // 0.5 s, the step ahead kicks the plan's ZMP 7.6 cm to the right within 10 ms), 1.5 s at 4 cm to the left (the
+  // left rear sole's centre line is at 7.5 cm), 2 s centred again; the CoM by preview control of the cart-table at
+  // the CoM's height.
+  const double dt = 0.005;
+  std::vector<double> zmp(400, 0.0);
+  zmp.insert(zmp.end(), 300, 0.04);
+  zmp.insert(zmp.end(), 400, 0.0);
+  ZmpPreviewParameters preview;
+  preview.com_height = com0.z();
+  preview.time_step = dt;
+  const CartTablePlan plan = plan_cart_table(ZmpPreview(preview), zmp);
+  // The reference: the waist moved with the CoM (two corrections of the waist for the legs' share of the CoM).
+  std::vector<VectorX> reference;
+  for (std::size_t k = 0; k < zmp.size(); ++k) {
+    const Vector3 target(com0.x(), com0.y() + plan.com[k].x(), com0.z());
+    Vector3 shift(0.0, plan.com[k].x(), 0.0);
+    for (int pass = 0; pass < 2; ++pass) {
+      const Vector3 com = center_of_mass(model, data, shifted_posture(model, q0, shift, stance.toe_up));
+      shift.head<2>() += (target - com).head<2>();
+    }
+    reference.push_back(shifted_posture(model, q0, shift, stance.toe_up));
+  }
+  const MotionReference motion(model, 0.0, dt, reference);
+  // Computed torque at 20 rad/s, critically damped, on every coordinate.
+  PdGains gains{VectorX::Constant(model.nv(), 400.0), VectorX::Constant(model.nv(), 40.0)};
+  const DriftControl drift = DriftControl::critically_damped(20.0);
+  ContactTrackingController controller(model, feet.set, ground, motion, gains, drift);
+  ContactModes stand = feet.set.all_off();
+  for (int c : {feet.rear[0], feet.rear[1]}) stand[c] = ContactState::sticking_at(Vector3::Zero());
+  anchor_sticking_contacts(model, data, feet.set, stand, q0, ground);
+  project_to_constraints(model, data, feet.set, stand, ground, q0, v0);
+  IntegratorOptions io;
+  io.kind = IntegratorKind::FixedStep;
+  io.sample_interval = dt;
+  ContactSimulator sim(model, feet.set, ground, {}, controller, ContactSimulatorOptions::from(io, drift, false));
+  std::vector<ContactSample> samples;
+  io.on_sample = [&](double t, const double* x, SampleKind) { samples.push_back(sim.sample(t, x)); };
+  const std::vector<double> x0 = sim.start(0.0, q0, v0, stand);
+  const SimulationResult result = simulate(sim, 0.0, x0, motion.end(), io);
+  INFO(result.message);
+  INFO(event_log(sim));
+  REQUIRE(result.completed());
+  CHECK(sim.events().empty());
+  // The CoM follows the plan; the ZMP of the contact forces follows the cart-table's; the soles stay admissible.
+  double com_error = 0.0, zmp_error = 0.0, right_load_min = 1e9;
+  const double weight = model.total_mass() * kGravity;
+  for (const ContactSample& s : samples) {
+    const int k = std::min<int>(static_cast<int>(std::lround(s.time / dt)), static_cast<int>(zmp.size()) - 1);
+    com_error = std::max(com_error, std::abs(s.com.y() - com0.y() - plan.com[k].x()));
+    forward_kinematics(model, data, s.q);
+    Vector3 force = Vector3::Zero(), moment = Vector3::Zero();
+    for (int c : {feet.rear[0], feet.rear[1]}) {
+      const Vector3 origin = data.body_placement[feet.set[c].body].act_point(feet.set[c].placement.translation);
+      force += s.forces[c].force;
+      moment += origin.cross(s.forces[c].force) + s.forces[c].torque;
+      const Matrix3 rotation = contact_frame_rotation(feet.set[c], data.body_placement[feet.set[c].body], ground);
+      const SoleWrenchMargins m = sole_wrench_margins(feet.set[c], rotation, s.forces[c]);
+      CHECK(m.lift > 0.0);
+      for (int e = 0; e < m.edges; ++e) CHECK(m.edge[e] > 0.0);
+      CHECK(m.slip > 0.0);
+    }
+    zmp_error = std::max(zmp_error, std::abs(moment.x() / force.z() - com0.y() - plan.zmp[k]));
+    right_load_min = std::min(right_load_min, s.forces[feet.rear[0]].normal / weight);
+  }
+  INFO("CoM error " << com_error << " m, ZMP error " << zmp_error << " m, right foot's smallest load "
+                    << right_load_min << " of the weight");
+  // Measured: 2.9 mm and 1.09 cm (the robot is not a cart-table: its legs move and its waist carries 32 % of the
+  // mass; the ZMP error is largest when the plan's ZMP jumps).
+  CHECK(com_error < 5e-3);
+  CHECK(zmp_error < 2e-2);
+  CHECK(right_load_min < 0.3);   // the weight did move onto the left foot
+  CHECK(std::abs(samples.back().com.y() - com0.y()) < 2e-3);
+}
