@@ -51,6 +51,13 @@ MotionReference::MotionReference(const Model& model, double start, double interv
   v_[0] = rates.front();
   v_[n - 1] = rates.back();
   for (int k = 1; k + 1 < n; ++k) v_[k] = 0.5 * (rates[k - 1] + rates[k]);
+  // A floating base's linear velocity in its frame at the sample, R_kᵀ ṗ_k (ṗ_k by the same differences in world axes).
+  if (floating_)
+    for (int k = 0; k < n; ++k) {
+      const int lo = std::max(0, k - 1), hi = std::min(n - 1, k + 1);
+      const Eigen::Quaterniond r(q_[k][6], q_[k][3], q_[k][4], q_[k][5]);
+      v_[k].segment<3>(3) = r.conjugate() * Vector3((q_[hi].head<3>() - q_[lo].head<3>()) / (interval * (hi - lo)));
+    }
   a_.resize(n);
   for (int k = 0; k < n; ++k) {
     const int lo = std::max(0, k - 1), hi = std::min(n - 1, k + 1);

@@ -3,8 +3,9 @@
 // differences; between samples each is interpolated linearly in time (the quaternion normalised), so the reference
 // is continuous in t and reading it does not allocate.
 //
-// Floating base: q = (position, quaternion x y z w, joints), v = (ω, v) in the base frame (DESIGN.md). The
-// differences of the base are taken in the base frame: v = (log(R_kᵀ R_k+1), R_kᵀ (p_k+1 − p_k)) / T per interval.
+// Floating base: q = (position, quaternion x y z w, joints), v = (ω, v) in the base frame (DESIGN.md). The base's
+// angular rate per interval is log(R_kᵀ R_k+1) / T (averaged over the two intervals at a sample), its linear velocity
+// at sample k is R_kᵀ ṗ_k with ṗ_k the central difference of the positions.
 #pragma once
 
 #include <vector>
