@@ -11,7 +11,8 @@ namespace {
 void placements(const Model& model, Data& data, ConstVectorRef q) {
   for (int b = 1; b < model.nbodies(); ++b) {
     joint_transform(model, b, q.data() + model.q_index(b), data.joint_transform[b]);
-    data.body_placement[b].set_product(data.body_placement[model.parent(b)], data.joint_transform[b]);
+    compose_body_placement(model, b, data.body_placement[model.parent(b)], data.joint_transform[b],
+                           data.body_placement[b]);
   }
 }
 
@@ -27,7 +28,8 @@ void support_path_kinematics(const Model& model, Data& data, ConstVectorRef q, i
   while (n > 0) {
     const int b = path[--n];
     joint_transform(model, b, q.data() + model.q_index(b), data.joint_transform[b]);
-    data.body_placement[b].set_product(data.body_placement[model.parent(b)], data.joint_transform[b]);
+    compose_body_placement(model, b, data.body_placement[model.parent(b)], data.joint_transform[b],
+                           data.body_placement[b]);
   }
 }
 

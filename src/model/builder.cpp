@@ -24,6 +24,13 @@ int coordinate_axis(const Vector3& a) {
   return -1;
 }
 
+// Model::joint_rotation_axis: k when placement · X_J(q) is a rotation about e_k for every q, else −1.
+int rotation_axis(JointType type, int axis_index, const Transform& placement) {
+  if (placement.rotation != Matrix3::Identity()) return -1;
+  if (type == JointType::Prismatic) return 0;
+  return type == JointType::Revolute ? axis_index : -1;
+}
+
 }  // namespace
 
 ModelBuilder::ModelBuilder(std::string model_name, std::string world_name) {
@@ -33,6 +40,7 @@ ModelBuilder::ModelBuilder(std::string model_name, std::string world_name) {
   model_.type_.push_back(JointType::Revolute);
   model_.axis_.push_back(Vector3::Zero());
   model_.axis_index_.push_back(-1);
+  model_.rotation_axis_.push_back(-1);
   model_.placement_.push_back(Transform());
   model_.inertia_.push_back(Inertia());
   model_.q_index_.push_back(0);
@@ -119,6 +127,7 @@ int ModelBuilder::add_joint(int parent, const JointSpec& j, const std::string& b
   m.type_.push_back(j.type);
   m.axis_.push_back(axis);
   m.axis_index_.push_back(j.type == JointType::Floating ? -1 : coordinate_axis(axis));
+  m.rotation_axis_.push_back(rotation_axis(j.type, m.axis_index_.back(), j.placement));
   m.placement_.push_back(j.placement);
   m.inertia_.push_back(inertia);
   m.q_index_.push_back(m.nq_);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "heeltoe/model/model.hpp"
+#include "heeltoe/spatial/axis_rotation.hpp"
 
 namespace heeltoe {
 
@@ -35,6 +36,16 @@ inline Transform joint_transform(const Model& model, int b, const double* qb) {
   Transform out;
   joint_transform(model, b, qb, out);
   return out;
+}
+
+// The body's world placement from its parent's and its joint transform x: out = parent · x (Transform::set_product),
+// with 12 products instead of 27 for the rotation when x turns about a coordinate axis (Model::joint_rotation_axis):
+// the same numbers.
+inline void compose_body_placement(const Model& model, int b, const Transform& parent, const Transform& x,
+                                   Transform& out) {
+  const int k = model.joint_rotation_axis(b);
+  if (k >= 0) set_product_about_axis(parent, x, k, out);
+  else out.set_product(parent, x);
 }
 
 // For a 1-DOF joint whose S is ±e_r, a single coordinate of the 6-D vector (axis ±e_k: r = k for revolute, 3 + k

@@ -42,6 +42,11 @@ class Model {
   // The coordinate axis k (0, 1, 2) that a 1-DOF joint's axis lies along, axis = ±e_k exactly, or −1 for any other
   // axis (and for a floating base). Lets the algorithms take the cheap path for the usual x/y/z joints.
   int joint_axis_index(int b) const { return axis_index_[b]; }
+  // The coordinate axis k that the rotation of the joint transform (placement · X_J(q)) always turns about, or −1:
+  // k = joint_axis_index(b) for a revolute joint about ±e_k whose placement has the identity rotation exactly, 0
+  // for a prismatic joint whose placement has the identity rotation (its rotation is the identity, a turn by 0).
+  // Lets the recursions apply the joint transform as a rotation about e_k (spatial/axis_rotation.hpp).
+  int joint_rotation_axis(int b) const { return rotation_axis_[b]; }
   const Transform& joint_placement(int b) const { return placement_[b]; }  // joint frame in the parent body
   const Inertia& body_inertia(int b) const { return inertia_[b]; }         // merged inertia, body coordinates
   const OriginInertia& body_origin_inertia(int b) const { return origin_inertia_[b]; }  // the same about the origin
@@ -95,6 +100,7 @@ class Model {
   std::vector<JointType> type_;
   std::vector<Vector3> axis_;
   std::vector<int> axis_index_;
+  std::vector<int> rotation_axis_;
   std::vector<Transform> placement_;
   std::vector<Inertia> inertia_;
   std::vector<OriginInertia> origin_inertia_;
