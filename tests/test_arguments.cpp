@@ -145,6 +145,9 @@ TEST_CASE("aba refuses a joint that moves no mass instead of returning NaN", "[a
   const VectorX zero = VectorX::Zero(model.nv());
   CHECK_THROWS_AS(aba(model, data, zero, zero, zero), SolverError);
   CHECK_THROWS_WITH(aba(model, data, zero, zero, zero), Contains("aba") && Contains("'wrist'"));
+  // aba_derivatives solves with M itself and names the same joint.
+  CHECK_THROWS_AS(aba_derivatives(model, data, zero, zero, zero), SolverError);
+  CHECK_THROWS_WITH(aba_derivatives(model, data, zero, zero, zero), Contains("'wrist'"));
   // The same on a floating base that carries nothing.
   ModelBuilder fb("massless_base");
   fb.add_floating_base("root_joint", "ghost", Inertia());

@@ -51,51 +51,157 @@ void set_coriolis(const OriginInertia& inertia, const Vector6& v, Matrix6& out) 
   out.bottomRightCorner<3, 3>().setZero();   // m (ω× + ω×ᵀ) = 0
 }
 
-// Forward pass: placements, S, v, a, and each body's own I, H = I v, F = I a + v ×* I v and Bc in C; per coordinate
-// [ψ; u] and [ν; S] (D1, D2).
-void forward_pass(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef a) {
+// Forward pass, velocities: placements, S, v, v × S q̇, and each body's own I, H = I v and Bc in C; per coordinate
+// u and [ν; S] (D1, D2). Nothing here depends on the joint accelerations.
+void forward_velocities(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v) {
   DerivativeWorkspace& w = data.derivatives;
   const int nb = model.nbodies();
   for (int b = 1; b < nb; ++b) {
     joint_transform(model, b, q.data() + model.q_index(b), data.joint_transform[b]);
-    data.body_placement[b].set_product(data.body_placement[model.parent(b)], data.joint_transform[b]);
+    compose_body_placement(model, b, data.body_placement[model.parent(b)], data.joint_transform[b],
+                           data.body_placement[b]);
   }
   const Vector3 origin = nb > 1 ? data.body_placement[1].translation : Vector3::Zero();
   w.velocity[0].setZero();
-  w.acceleration[0] << Vector3::Zero(), -model.gravity();
   for (int b = 1; b < nb; ++b) {
     const int p = model.parent(b), iv = model.v_index(b), nvb = model.joint_nv(b);
     const Matrix3& rotation = data.body_placement[b].rotation;
     const Vector3 position = data.body_placement[b].translation - origin;
     const Vector6& vp = w.velocity[p];
-    const Vector6& ap = w.acceleration[p];
-    // v = v_λ + S q̇, a = a_λ + S q̈ + v × S q̇ (RBDA Eq. 5.7–5.8 in a fixed frame, Ṡ = v × S).
-    Vector6 sv = Vector6::Zero(), sa = Vector6::Zero();
+    // v = v_λ + S q̇ (RBDA Eq. 5.7 in a fixed frame), and v × S q̇, the velocity term of Eq. 5.8 (Ṡ = v × S).
+    Vector6 sv = Vector6::Zero();
     for (int k = 0; k < nvb; ++k) {
       const Vector6 s = joint_motion_column_moved(model, b, k, rotation, position);
       w.motion.col(iv + k) = s;
       sv += s * v[iv + k];
-      sa += s * a[iv + k];
     }
     const Vector6 vb = vp + sv;
     w.velocity[b] = vb;
-    w.acceleration[b] = ap + sa + cross_motion(vb, sv);
-    // Per coordinate: u = S × v_λ, ψ = S × a_λ − u × v_λ (D1), ν = (v_λ + v) × S (D2).
+    w.velocity_product[b] = cross_motion(vb, sv);
+    // Per coordinate: u = S × v_λ (D1), ν = (v_λ + v) × S (D2).
     const Vector6 vsum = vp + vb;
     for (int k = 0; k < nvb; ++k) {
       const Vector6 s = w.motion.col(iv + k);
-      const Vector6 u = cross_motion(s, vp);
-      w.psi_u.col(iv + k) << cross_motion(s, ap) - cross_motion(u, vp), u;
+      w.psi_u.col(iv + k).tail<6>() = cross_motion(s, vp);
       w.nu_s.col(iv + k) << cross_motion(vsum, s), s;
     }
     // The body's own terms, summed over subtrees in the backward pass.
     OriginInertia& inertia = w.inertia[b];
     model.body_origin_inertia(b).transform_to(rotation, position, inertia);
-    const Vector6 h = inertia.momentum(vb);
-    w.momentum[b] = h;
-    w.force[b] = inertia.momentum(w.acceleration[b]) + cross_force(vb, h);
+    w.momentum[b] = inertia.momentum(vb);
     set_coriolis(inertia, vb, w.coriolis[b]);
   }
+}
+
+// Forward pass, accelerations for joint accelerations a (null: a = 0): a = a_λ + S q̈ + v × S q̇ (RBDA Eq. 5.8 in
+// a fixed frame), each body's own F = I a + v ×* I v, and per coordinate ψ = S × a_λ − u × v_λ (D1).
+void forward_accelerations(const Model& model, Data& data, const double* a) {
+  DerivativeWorkspace& w = data.derivatives;
+  w.acceleration[0] << Vector3::Zero(), -model.gravity();
+  for (int b = 1; b < model.nbodies(); ++b) {
+    const int p = model.parent(b), iv = model.v_index(b), nvb = model.joint_nv(b);
+    const Vector6& vp = w.velocity[p];
+    const Vector6& ap = w.acceleration[p];
+    Vector6 sa = Vector6::Zero();
+    if (a)
+      for (int k = 0; k < nvb; ++k) sa += w.motion.col(iv + k) * a[iv + k];
+    w.acceleration[b] = ap + sa + w.velocity_product[b];
+    for (int k = 0; k < nvb; ++k) {
+      const Vector6 s = w.motion.col(iv + k);
+      const Vector6 u = w.psi_u.col(iv + k).tail<6>();
+      w.psi_u.col(iv + k).head<6>() = cross_motion(s, ap) - cross_motion(u, vp);
+    }
+    w.force[b] = w.inertia[b].momentum(w.acceleration[b]) + cross_force(w.velocity[b], w.momentum[b]);
+  }
+}
+
+// M(q) and the bias h(q, v) = τ at q̈ = 0 from the forward passes at a = 0 (RBDA Eq. 6.26 in the common frame, as
+// crba): composite inertias Ic in data.composite_inertia and subtree forces in w.bias_force, P = Ic S into the top
+// rows of w.p_q, M = Pᵀ S into rnea_partials.d_du (both triangles; the same sums as backward_pass's), h into `h`.
+void mass_matrix_and_bias(const Model& model, Data& data, VectorX& h) {
+  DerivativeWorkspace& w = data.derivatives;
+  MatrixX& mass = data.rnea_partials.d_du;
+  const Eigen::Index stride = w.p_q.cols();
+  for (int b = 1; b < model.nbodies(); ++b) {
+    data.composite_inertia[b] = w.inertia[b];
+    w.bias_force[b] = w.force[b];
+  }
+  for (int b = model.nbodies() - 1; b >= 1; --b) {
+    const int iv = model.v_index(b), nvb = model.joint_nv(b);
+    const int last = model.subtree_end(b);
+    const int n = model.v_index(last) + model.joint_nv(last) - iv;
+    const OriginInertia& ic = data.composite_inertia[b];
+    for (int k = 0; k < nvb; ++k) {
+      const int c = iv + k;
+      const Vector6 s = w.motion.col(c);
+      w.p_q.col(c).head<6>() = ic.momentum(s);
+      h[c] = s.dot(w.bias_force[b]);
+    }
+    for (int k = 0; k < nvb; ++k) {
+      const int c = iv + k;
+      const double* pq = w.p_q.data() + iv;
+      const double* s = w.nu_s.col(c).data() + 6;
+      double* du = mass.col(c).data() + iv;
+      for (int j = 0; j < n; ++j) {
+        double p_s = 0.0;
+        for (int r = 0; r < 6; ++r) p_s += pq[r * stride + j] * s[r];
+        du[j] = p_s;
+      }
+      for (int j = iv + nvb; j < iv + n; ++j) mass(c, j) = mass(j, c);
+    }
+    const int p = model.parent(b);
+    if (p > 0) {
+      data.composite_inertia[p] += ic;
+      w.bias_force[p] += w.bias_force[b];
+    }
+  }
+}
+
+// Column c of ∂τ/∂q, ∂τ/∂v and M against rows first … first + n − 1 (D5, D6, D7): −[P; Q]ᵀ[ψ; u], [P; Q]ᵀ[ν; S]
+// and Pᵀ S, in one loop over the rows of [P; Q] (row-major, contiguous over coordinates) that the compiler
+// vectorises, instead of three dynamic-size matrix–vector products, whose set-up costs more than their arithmetic.
+void subtree_columns(const DerivativeWorkspace& w, int c, int first, int n, DynamicsDerivatives& d) {
+  const Eigen::Index stride = w.p_q.cols();
+  const double* pq = w.p_q.data() + first;
+  const double* psi_u = w.psi_u.col(c).data();
+  const double* nu_s = w.nu_s.col(c).data();
+  double* dq = d.d_dq.col(c).data() + first;
+  double* dv = d.d_dv.col(c).data() + first;
+  double* du = d.d_du.col(c).data() + first;
+  for (int j = 0; j < n; ++j) {
+    double p_psi = 0.0, p_nu = 0.0, p_s = 0.0, q_u = 0.0, q_s = 0.0;
+    for (int r = 0; r < 6; ++r) {
+      const double p = pq[r * stride + j], q = pq[(6 + r) * stride + j];
+      p_psi += p * psi_u[r];
+      p_nu += p * nu_s[r];
+      p_s += p * nu_s[6 + r];
+      q_u += q * psi_u[6 + r];
+      q_s += q * nu_s[6 + r];
+    }
+    dq[j] = -(p_psi + q_u);
+    dv[j] = p_nu + q_s;
+    du[j] = p_s;
+  }
+}
+
+// Row c of ∂τ/∂q and ∂τ/∂v against the n strict descendants' columns first … (D4, D6): Sᵀ G and Sᵀ E, in one loop
+// over the rows of [G; E]; and row c of M from its column (the other triangle).
+void subtree_rows(const DerivativeWorkspace& w, int c, int first, int n, DynamicsDerivatives& d) {
+  const Eigen::Index stride = w.g_e.cols(), rows = d.d_dq.rows();
+  const double* ge = w.g_e.data() + first;
+  const double* s = w.motion.col(c).data();
+  double* dq = d.d_dq.data() + c + first * rows;
+  double* dv = d.d_dv.data() + c + first * rows;
+  for (int j = 0; j < n; ++j) {
+    double s_g = 0.0, s_e = 0.0;
+    for (int r = 0; r < 6; ++r) {
+      s_g += s[r] * ge[r * stride + j];
+      s_e += s[r] * ge[(6 + r) * stride + j];
+    }
+    dq[j * rows] = s_g;
+    dv[j * rows] = s_e;
+  }
+  for (int j = first; j < first + n; ++j) d.d_du(c, j) = d.d_du(j, c);
 }
 
 // Backward pass: subtree sums, then per coordinate c of body b, P, Q, G, E (D4–D6) and the entries of b's
@@ -125,18 +231,10 @@ void backward_pass(const Model& model, Data& data) {
     }
     for (int k = 0; k < nvb; ++k) {
       const int c = iv + k;
-      const auto pq = w.p_q.middleCols(iv, n);
-      // Column c against the subtree's rows (D5, D6, D7).
-      d.d_dq.col(c).segment(iv, n).noalias() = pq.transpose() * (-w.psi_u.col(c));
-      d.d_dv.col(c).segment(iv, n).noalias() = pq.transpose() * w.nu_s.col(c);
-      d.d_du.col(c).segment(iv, n).noalias() = pq.topRows<6>().transpose() * w.motion.col(c);
-      // Row c against the strict descendants' columns (D4, D6), and M's other triangle.
-      const int first = iv + nvb, m = n - nvb;
-      if (m == 0) continue;
-      const auto ge = w.g_e.middleCols(first, m);
-      d.d_dq.row(c).segment(first, m).noalias() = w.motion.col(c).transpose() * ge.topRows<6>();
-      d.d_dv.row(c).segment(first, m).noalias() = w.motion.col(c).transpose() * ge.bottomRows<6>();
-      d.d_du.row(c).segment(first, m) = d.d_du.col(c).segment(first, m).transpose();
+      // Column c against the subtree's rows (D5, D6, D7); row c against the strict descendants' columns (D4, D6),
+      // and M's other triangle.
+      subtree_columns(w, c, iv, n, d);
+      subtree_rows(w, c, iv + nvb, n - nvb, d);
     }
     // Hand the subtree sums to the parent: all in C, no transform.
     const int p = model.parent(b);
@@ -149,18 +247,45 @@ void backward_pass(const Model& model, Data& data) {
   }
 }
 
-// out = −a b (n × n each) in tiles of at most 64 × 64, so that Eigen's matrix product keeps its packing buffers on
-// the stack (below EIGEN_STACK_ALLOCATION_LIMIT) for any n: no heap allocation.
-void multiply_negated(const MatrixX& a, const MatrixX& b, MatrixX& out) {
+// out −= a b in tiles of at most 64 × 64 of out, so that Eigen's matrix product keeps its packing buffers on the
+// stack (below EIGEN_STACK_ALLOCATION_LIMIT) for any size: no heap allocation.
+template <class A, class B, class Out>
+void subtract_product(const A& a, const B& b, Out out) {
   constexpr Eigen::Index tile = 64;
-  const Eigen::Index n = a.rows();
-  for (Eigen::Index c = 0; c < n; c += tile)
-    for (Eigen::Index r = 0; r < n; r += tile) {
-      const Eigen::Index rows = std::min(tile, n - r), cols = std::min(tile, n - c);
-      auto block = out.block(r, c, rows, cols);
-      block.setZero();
-      block.noalias() -= a.middleRows(r, rows) * b.middleCols(c, cols);
+  for (Eigen::Index c = 0; c < out.cols(); c += tile)
+    for (Eigen::Index r = 0; r < out.rows(); r += tile) {
+      const Eigen::Index rows = std::min(tile, out.rows() - r), cols = std::min(tile, out.cols() - c);
+      out.block(r, c, rows, cols).noalias() -= a.middleRows(r, rows) * b.middleCols(c, cols);
     }
+}
+
+// out = −M⁻¹ D for a D with the tree's sparsity (D_kj = 0 unless k and j are on one branch: ∂τ/∂q, ∂τ/∂v), by
+// blocks. The trunk is the chain of bodies from the root while each has one child (a floating or planar base), its
+// coordinates [0, t); the subtree of each child of the trunk's last body is a block B of consecutive coordinates.
+// D(:, B) is zero outside the rows of the trunk and of B, so out(:, B) = −M⁻¹(:, trunk) D(trunk, B) −
+// M⁻¹(:, B) D(B, B); without a trunk (a fixed base with several branches) M⁻¹ is block diagonal too and only
+// out(B, B) is nonzero (the rest stays zero from Data's construction). Each column's sum runs over fewer zeros
+// than the dense product's, in another order.
+void multiply_negated_by_blocks(const Model& model, const MatrixX& minv, const MatrixX& d, MatrixX& out) {
+  int last = 0;
+  while (model.children(last).size() == 1) last = model.children(last)[0];
+  const Eigen::Index t = last > 0 ? model.v_index(last) + model.joint_nv(last) : 0;
+  if (t > 0) {
+    out.leftCols(t).setZero();
+    subtract_product(minv, d.leftCols(t), out.leftCols(t));
+  }
+  for (int c : model.children(last)) {
+    const int e = model.subtree_end(c);
+    const Eigen::Index s = model.v_index(c), m = model.v_index(e) + model.joint_nv(e) - s;
+    if (t > 0) {
+      out.middleCols(s, m).setZero();
+      subtract_product(minv.leftCols(t), d.block(0, s, t, m), out.middleCols(s, m));
+      subtract_product(minv.middleCols(s, m), d.block(s, s, m, m), out.middleCols(s, m));
+    } else {
+      out.block(s, s, m, m).setZero();
+      subtract_product(minv.block(s, s, m, m), d.block(s, s, m, m), out.block(s, s, m, m));
+    }
+  }
 }
 
 }  // namespace
@@ -171,26 +296,37 @@ const DynamicsDerivatives& rnea_derivatives(const Model& model, Data& data, Cons
   check_vector(v, model.nv(), "v", "rnea_derivatives");
   check_vector(a, model.nv(), "a", "rnea_derivatives");
   // Entries between coordinates on different branches are zero from Data's construction and never written.
-  forward_pass(model, data, q, v, a);
+  forward_velocities(model, data, q, v);
+  forward_accelerations(model, data, a.data());
   backward_pass(model, data);
   return data.rnea_partials;
 }
 
 const DynamicsDerivatives& aba_derivatives(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v,
                                            ConstVectorRef tau) {
+  check_vector(q, model.nq(), "q", "aba_derivatives");
+  check_vector(v, model.nv(), "v", "aba_derivatives");
   check_vector(tau, model.nv(), "tau", "aba_derivatives");
-  // q̈ (aba checks q and v), then the derivatives of inverse dynamics at a = q̈ (D8).
-  const VectorX& ddq = aba(model, data, q, v, tau);
-  const DynamicsDerivatives& id = rnea_derivatives(model, data, q, v, ddq);
-  if (!factor_mass_matrix(data.coordinate_parent, id.d_du, data.mass_factor))
+  // q̈ = M⁻¹ (τ − h) from the forward passes at a = 0 (M, h and the sparse factor, which M⁻¹ needs below), then
+  // the accelerations at q̈ and the derivatives of inverse dynamics there (D8): one pass over the tree's kinematics
+  // instead of aba's three and the derivatives' own.
+  forward_velocities(model, data, q, v);
+  forward_accelerations(model, data, nullptr);
+  VectorX& ddq = data.ddq;
+  mass_matrix_and_bias(model, data, data.scratch_v);
+  if (!factor_mass_matrix(data.coordinate_parent, data.rnea_partials.d_du, data.mass_factor)) {
+    aba(model, data, q, v, tau);   // names the joint whose bodies carry no mass or inertia, when one does
     throw SolverError("aba_derivatives: the mass matrix is not positive definite");
-  // ∂q̈/∂τ = M⁻¹ from the sparse factor (invert_with_mass_factor), then ∂q̈/∂q = −M⁻¹ ∂τ/∂q and
-  // ∂q̈/∂v = −M⁻¹ ∂τ/∂v as blocked matrix products: the sweeps on 2 nv dense right-hand sides cost O(nv Σ dᵢ)
-  // vector updates, O(nv³) on a chain, at a fraction of a matrix product's throughput.
+  }
+  ddq = tau - data.scratch_v;
+  solve_with_mass_factor(data.coordinate_parent, data.mass_factor, ddq.data());
+  forward_accelerations(model, data, ddq.data());
+  backward_pass(model, data);
+  const DynamicsDerivatives& id = data.rnea_partials;
   DynamicsDerivatives& fd = data.aba_partials;
   invert_with_mass_factor(data.coordinate_parent, data.mass_factor, fd.d_du);
-  multiply_negated(fd.d_du, id.d_dq, fd.d_dq);
-  multiply_negated(fd.d_du, id.d_dv, fd.d_dv);
+  multiply_negated_by_blocks(model, fd.d_du, id.d_dq, fd.d_dq);
+  multiply_negated_by_blocks(model, fd.d_du, id.d_dv, fd.d_dv);
   return fd;
 }
 

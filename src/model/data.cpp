@@ -41,6 +41,8 @@ Data::Data(const Model& model) {
   derivatives.acceleration.assign(nb, Vector6::Zero());
   derivatives.force.assign(nb, Vector6::Zero());
   derivatives.momentum.assign(nb, Vector6::Zero());
+  derivatives.velocity_product.assign(nb, Vector6::Zero());
+  derivatives.bias_force.assign(nb, Vector6::Zero());
   derivatives.inertia.assign(nb, OriginInertia());
   derivatives.coriolis.assign(nb, Matrix6::Zero());
   derivatives.motion = Matrix6X::Zero(6, nv);

@@ -29,6 +29,8 @@ struct DerivativeWorkspace {
   AlignedVector<Vector6> acceleration;   // a_i − a_g (gravity as an upward acceleration of the world), C (per body)
   AlignedVector<Vector6> force;          // F_i = Σ (I a + v ×* I v) over the subtree of i, C (per body)
   AlignedVector<Vector6> momentum;       // H_i = Σ I v over the subtree of i, C (per body)
+  AlignedVector<Vector6> velocity_product;   // v_i × S_i q̇_i, the velocity term of a_i, C (per body)
+  AlignedVector<Vector6> bias_force;     // aba_derivatives: F_i at q̈ = 0 (the subtree sums of h), C (per body)
   AlignedVector<OriginInertia> inertia;  // Ic_i: composite inertia of the subtree of i, C (per body)
   AlignedVector<Matrix6> coriolis;       // Bc_i = Σ (v ×* I − I v ×) over the subtree of i, symmetric, C (per body)
   Matrix6X motion;                       // S of every joint, C (6 × nv)
@@ -62,7 +64,8 @@ class Data {
                                // branches are zero from construction on and never written
 
   // CRBA workspace.
-  AlignedVector<OriginInertia> composite_inertia;  // inertia of the subtree, world axes about body 1's origin (per body)
+  // Inertia of the subtree, world axes about body 1's origin (per body); also written by aba_derivatives.
+  AlignedVector<OriginInertia> composite_inertia;
   // F = Ic S of every joint, same frame as composite_inertia (6 × nv); row-major, so that the products with a
   // subtree's block of columns run over contiguous rows.
   Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> crba_force;
