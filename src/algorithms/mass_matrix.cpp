@@ -12,25 +12,6 @@
 
 namespace heeltoe {
 
-namespace {
-
-// H(j, c) = H(c, j) = F_jᵀ s for the n columns j = first … first + n − 1 of F: six rows of F (row-major, each
-// contiguous over j) scaled and summed in one loop that the compiler vectorises, instead of a dynamic-size matrix–
-// vector product per joint, whose set-up costs more than its few hundred multiplications. Column c is contiguous;
-// its row, the other triangle, is written from the same sums.
-void subtree_column(const Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>& force, const Vector6& s, int c,
-                    int first, int n, MatrixX& mass) {
-  const Eigen::Index stride = force.cols();
-  const double* f = force.data() + first;
-  double* column = mass.data() + c * mass.rows() + first;
-  for (int j = 0; j < n; ++j)
-    column[j] = f[j] * s[0] + f[stride + j] * s[1] + f[2 * stride + j] * s[2] + f[3 * stride + j] * s[3] +
-                f[4 * stride + j] * s[4] + f[5 * stride + j] * s[5];
-  for (int j = c - first + 1; j < n; ++j) mass(c, first + j) = column[j];
-}
-
-}  // namespace
-
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
   check_vector(q, model.nq(), "q", "crba");
   const int nb = model.nbodies();
@@ -64,9 +45,13 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
       s[k] = joint_motion_column_moved(model, b, k, rotation, position);
       force.col(iv + k) = data.composite_inertia[b].momentum(s[k]);
     }
-    // Columns of H against the whole subtree (its F columns are all in C): H_jb = F_jᵀ S_b (RBDA Eq. 6.26), and
-    // the other triangle.
-    for (int k = 0; k < nvb; ++k) subtree_column(force, s[k], iv + k, iv, ncols, mass);
+    // Columns of H against the whole subtree (its F columns are all in C): H_jb = F_jᵀ S_b (RBDA Eq. 6.26). Eigen's
+    // product, whose order of sums the shipped scenarios' results depend on (docs/benchmarks.md, 2026-12-17).
+    for (int k = 0; k < nvb; ++k)
+      mass.col(iv + k).segment(iv, ncols).noalias() = force.middleCols(iv, ncols).transpose() * s[k];
+    // The other triangle.
+    for (int k = 0; k < nvb; ++k)
+      for (int j = iv + k + 1; j < iv + ncols; ++j) mass(iv + k, j) = mass(j, iv + k);
     // Ic_parent = Ic_parent + Ic_b: both in C, no transform (RBDA Eq. 6.25 in a common frame).
     const int p = model.parent(b);
     if (p > 0) data.composite_inertia[p] += data.composite_inertia[b];
