@@ -259,32 +259,22 @@ void subtract_product(const A& a, const B& b, Out out) {
     }
 }
 
-// out = −M⁻¹ D for a D with the tree's sparsity (D_kj = 0 unless k and j are on one branch: ∂τ/∂q, ∂τ/∂v), by
-// blocks. The trunk is the chain of bodies from the root while each has one child (a floating or planar base), its
-// coordinates [0, t); the subtree of each child of the trunk's last body is a block B of consecutive coordinates.
-// D(:, B) is zero outside the rows of the trunk and of B, so out(:, B) = −M⁻¹(:, trunk) D(trunk, B) −
-// M⁻¹(:, B) D(B, B); without a trunk (a fixed base with several branches) M⁻¹ is block diagonal too and only
-// out(B, B) is nonzero (the rest stays zero from Data's construction). Each column's sum runs over fewer zeros
-// than the dense product's, in another order.
+// out = −M⁻¹ D for a D with the tree's sparsity (D_kj = 0 unless k and j are on one branch: ∂τ/∂q, ∂τ/∂v). When the
+// world carries several subtrees (a fixed base with several branches: fixed Talos' two legs and upper body, 6 + 6 +
+// 32 coordinates), M, M⁻¹ and D are block diagonal over them and only the diagonal blocks are multiplied; the rest
+// of out stays zero from Data's construction. Otherwise (a floating or planar base, a chain) one dense product:
+// skipping the zeros of D below the base cost more in extra products than it saved (docs/benchmarks.md).
 void multiply_negated_by_blocks(const Model& model, const MatrixX& minv, const MatrixX& d, MatrixX& out) {
-  int last = 0;
-  while (model.children(last).size() == 1) last = model.children(last)[0];
-  const Eigen::Index t = last > 0 ? model.v_index(last) + model.joint_nv(last) : 0;
-  if (t > 0) {
-    out.leftCols(t).setZero();
-    subtract_product(minv, d.leftCols(t), out.leftCols(t));
+  if (model.children(0).size() < 2) {
+    out.setZero();
+    subtract_product(minv, d, out.leftCols(out.cols()));
+    return;
   }
-  for (int c : model.children(last)) {
+  for (int c : model.children(0)) {
     const int e = model.subtree_end(c);
     const Eigen::Index s = model.v_index(c), m = model.v_index(e) + model.joint_nv(e) - s;
-    if (t > 0) {
-      out.middleCols(s, m).setZero();
-      subtract_product(minv.leftCols(t), d.block(0, s, t, m), out.middleCols(s, m));
-      subtract_product(minv.middleCols(s, m), d.block(s, s, m, m), out.middleCols(s, m));
-    } else {
-      out.block(s, s, m, m).setZero();
-      subtract_product(minv.block(s, s, m, m), d.block(s, s, m, m), out.block(s, s, m, m));
-    }
+    out.block(s, s, m, m).setZero();
+    subtract_product(minv.block(s, s, m, m), d.block(s, s, m, m), out.block(s, s, m, m));
   }
 }
 
