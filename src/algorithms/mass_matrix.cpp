@@ -21,7 +21,8 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
   // Placements.
   for (int b = 1; b < nb; ++b) {
     joint_transform(model, b, q.data() + model.q_index(b), data.joint_transform[b]);
-    data.body_placement[b].set_product(data.body_placement[model.parent(b)], data.joint_transform[b]);
+    compose_body_placement(model, b, data.body_placement[model.parent(b)], data.joint_transform[b],
+                           data.body_placement[b]);
   }
   // Each body's own inertia in the common frame C: world axes, origin at body 1's origin.
   const Vector3 origin = nb > 1 ? data.body_placement[1].translation : Vector3::Zero();
@@ -44,7 +45,8 @@ const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
       s[k] = joint_motion_column_moved(model, b, k, rotation, position);
       force.col(iv + k) = data.composite_inertia[b].momentum(s[k]);
     }
-    // Columns of H against the whole subtree (its F columns are all in C): H_jb = F_jᵀ S_b.
+    // Columns of H against the whole subtree (its F columns are all in C): H_jb = F_jᵀ S_b (RBDA Eq. 6.26). Eigen's
+    // product, whose order of sums the shipped scenarios' results depend on (docs/benchmarks.md, 2026-12-17).
     for (int k = 0; k < nvb; ++k)
       mass.col(iv + k).segment(iv, ncols).noalias() = force.middleCols(iv, ncols).transpose() * s[k];
     // The other triangle.
