@@ -8,6 +8,7 @@
 
 #include "complementarity.hpp"
 #include "constraint_rows.hpp"
+#include "impact_fallback.hpp"
 #include "row_storage.hpp"
 #include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/algorithms/mass_matrix.hpp"
@@ -25,11 +26,15 @@ namespace detail {
 class ImpactWorkspace {
  public:
   ImpactWorkspace(const Model& model, const ContactSet& contacts)
-      : rows(model, contacts), llt(model.nv()), minv_force_jacobian(model.nv(), RowStorage::capacity_for(contacts)) {
+      : rows(model, contacts),
+        llt(model.nv()),
+        minv_force_jacobian(model.nv(), RowStorage::capacity_for(contacts)),
+        fallback(model, contacts) {
     const int nv = model.nv(), n = contacts.size();
     mass.setZero(nv, nv);
     v_minus.setZero(nv);
     v_plus.setZero(nv);
+    v_fallback.setZero(nv);
     mass_times_v.setZero(nv);
     impulses.assign(n, ContactForce());
     moment_friction.assign(n, 0.0);
@@ -97,6 +102,8 @@ class ImpactWorkspace {
   ContactMotion motion;                                // one member's motion after the jump (scratch)
   std::vector<char> held;                              // its held partners (scratch)
   SlipScratch slip;                                    // resolve_slip_directions' scratch
+  CoulombImpact fallback;                              // the direct Coulomb solve where no assignment is admissible
+  VectorX v_fallback;                                  // its v⁺ (nv)
 };
 
 }  // namespace detail
@@ -137,8 +144,9 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
   const VectorX& v_minus = w.v_minus;
   const double energy_before = w.kinetic_energy(v_minus);
   forward_kinematics(model_, data, q);
-  const std::vector<detail::CandidateGroup> groups = detail::candidate_groups(
-      contacts_, candidate, options.friction, true, detail::sticking_states(contacts_, data, ground, before));
+  const std::vector<ContactState> sticking = detail::sticking_states(contacts_, data, ground, before);
+  const std::vector<detail::CandidateGroup> groups =
+      detail::candidate_groups(contacts_, candidate, options.friction, true, sticking);
   const std::vector<Matrix3> bases = detail::tangent_bases(contacts_, data, ground);
 
   // The candidates with their groups' members (a candidate sole brings its heel and toe), and the velocities of
@@ -223,8 +231,31 @@ const ImpactResult& ImpactMap::apply(Data& data, ConstVectorRef q, Eigen::Ref<Ve
     return true;
   };
   int tried = 0;
-  const std::vector<detail::RankedAssignment> ranked =
+  std::vector<detail::RankedAssignment> ranked =
       detail::enumerate_assignments(contacts_.all_off(), groups, evaluate, tried);
+  // None admissible: the impulse-level Coulomb problem of the candidates solved directly (impact_fallback.hpp). The
+  // modes its solution shows are solved and judged as any assignment; where they fail (a sole or an edge sliding
+  // while it spins), the direct solution itself is the result.
+  if (ranked.empty()) {
+    detail::RankedAssignment direct;
+    direct.modes = contacts_.all_off();
+    forward_kinematics(model_, data, q);
+    if (w.fallback.solve(model_, data, w.llt, v_minus, groups, sticking, impact_ground, detail::CoulombImpactOptions(),
+                         w.v_fallback, direct.modes)) {
+      ++tried;
+      if (evaluate(direct)) ranked.push_back(direct);
+      else {
+        w.fallback.fill_result(data, direct.modes, result_);
+        for (int i = 0; i < n; ++i)
+          if (candidate[i] && !direct.modes[i].active()) result_.released.push_back(i);
+        result_.kinetic_energy_before = energy_before;
+        result_.kinetic_energy_after = w.kinetic_energy(w.v_fallback);
+        result_.assignments_tried = tried;
+        v = w.v_fallback;
+        return result_;
+      }
+    }
+  }
   if (ranked.empty()) {
     std::string names;
     for (int i = 0; i < n; ++i)
