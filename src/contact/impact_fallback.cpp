@@ -205,7 +205,8 @@ void CoulombImpact::fill_result(const Data& data, const ContactModes& modes, Imp
     }
     if (carrier < 0) continue;
     const Matrix3& basis = point_basis_[k];
-    const Vector3 force = basis * impulse_.segment<3>(3 * k);
+    const Vector3 force = basis.col(2) * impulse_[3 * k] + basis.col(0) * impulse_[3 * k + 1] +
+                          basis.col(1) * impulse_[3 * k + 2];
     const Contact& c = contacts_[i];
     const Contact& carrying = contacts_[carrier];
     const Vector3 point = data.body_placement[c.body].act_point(c.placement.translation);
