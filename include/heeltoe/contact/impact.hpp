@@ -14,7 +14,10 @@
 //   - every released candidate separates: its normal velocity (a sole: heel and toe normal velocities) ≥ 0;
 //   - kinetic energy does not rise: T(v⁺) ≤ T(v⁻).
 // Among admissible assignments the map takes the one with the most active rows, then the most sticking contacts,
-// then the lowest kinetic energy. If none is admissible it throws SolverError describing the candidates.
+// then the lowest kinetic energy. If none is admissible among spatial candidates, the impulse-level Coulomb problem
+// is solved directly (impact_fallback.hpp: projected Gauss–Seidel on the candidates' touching corners) and its modes
+// are read from the solution (docs/contact.md, "Impacts in 3-D"); planar candidates with no admissible assignment
+// throw SolverError describing the candidates.
 //
 // Candidates: every contact active in `before` plus the `closing` ones; a candidate sole brings its heel and toe
 // points as alternatives (a flat foot may end on its heel or its toe only), and a heel and a toe of the same sole
@@ -74,7 +77,7 @@ class ImpactMap {
 
   // Replaces v (nv) by v⁺ for the contacts `closing` (indices) at configuration q, given the modes before the
   // impact. Returns the chosen post-impact modes, impulses and energies. Throws SolverError if no admissible
-  // assignment exists or the chosen rows are singular.
+  // planar assignment exists, the direct solve of a spatial one does not converge, or the chosen rows are singular.
   const ImpactResult& apply(Data& data, ConstVectorRef q, Eigen::Ref<VectorX> v, const ContactModes& before,
                             const std::vector<int>& closing, const Ground& ground,
                             const ImpactOptions& options = ImpactOptions());
