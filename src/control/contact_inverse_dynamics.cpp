@@ -1,7 +1,9 @@
 // Contact-consistent inverse dynamics on a floating base (control/contact_inverse_dynamics.hpp).
 #include "heeltoe/control/contact_inverse_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "heeltoe/core/error.hpp"
 
@@ -13,6 +15,7 @@ ContactInverseDynamics::ContactInverseDynamics(const Model& model, const Contact
       drift_(drift),
       moment_length_(moment_length),
       rows_solver_(model, contacts),
+      load_weight_(static_cast<std::size_t>(contacts.size()), 1.0),
       zero_torque_(VectorX::Zero(model.nv())),
       acceleration_(VectorX::Zero(model.nv())),
       torque_(VectorX::Zero(model.nv())),
@@ -25,6 +28,37 @@ ContactInverseDynamics::ContactInverseDynamics(const Model& model, const Contact
                         "' has no 3-D floating base as its first joint");
 }
 
+void ContactInverseDynamics::set_load_weight(int contact, double weight) {
+  if (contact < 0 || contact >= static_cast<int>(load_weight_.size()))
+    throw ArgumentError("ContactInverseDynamics::set_load_weight: contact index " + std::to_string(contact) +
+                        " is not in the contact set (" + std::to_string(load_weight_.size()) + " contacts)");
+  if (!std::isfinite(weight))
+    throw ArgumentError("ContactInverseDynamics::set_load_weight: the weight of contact " + std::to_string(contact) +
+                        " is not finite");
+  load_weight_[static_cast<std::size_t>(contact)] = weight;
+}
+
+void ContactInverseDynamics::least_norm_split(bool loaded_only, const Vector6& base_need) {
+  // λ = D J_b (J_bᵀ D J_b + μ I)⁻¹ f_b, D = diag(1 on force rows, ρ² on moment rows), zero on the rows of unloading
+  // contacts when only the loaded ones carry the base (the other rows' λ are then zero).
+  const int m = rows_;
+  const auto jacobian = rows_solver_.row_jacobian();
+  row_weight_.resize(m);
+  for (int r = 0; r < m; ++r) {
+    const RowKind kind = rows_solver_.row_kind(r);
+    const bool force = kind == RowKind::Normal || kind == RowKind::Tangential || kind == RowKind::Tangential2;
+    const bool unloading = load_weight_[static_cast<std::size_t>(rows_solver_.row_contact(r))] != 1.0;
+    row_weight_[r] = loaded_only && unloading ? 0.0 : (force ? 1.0 : moment_length_ * moment_length_);
+  }
+  weighted_base_.resize(m, 6);
+  weighted_base_.noalias() = row_weight_.asDiagonal() * jacobian.leftCols<6>();
+  Matrix6 base_gram = jacobian.leftCols<6>().transpose() * weighted_base_;
+  base_gram.diagonal().array() += 1e-15 * base_gram.trace() / 6.0;
+  base_factor_.compute(base_gram);
+  const Vector6 weights = base_factor_.solve(base_need);
+  multipliers_.head(m).noalias() = weighted_base_ * weights;
+}
+
 const VectorX& ContactInverseDynamics::torque(Data& data, ConstVectorRef q, ConstVectorRef v,
                                               ConstVectorRef desired, const ContactModes& modes,
                                               const Ground& ground) {
@@ -33,6 +67,18 @@ const VectorX& ContactInverseDynamics::torque(Data& data, ConstVectorRef q, Cons
   rows_solver_.solve(data, q, v, zero_torque_, modes, ground);
   const int m = rows_ = rows_solver_.rows();
   const auto jacobian = rows_solver_.row_jacobian();
+  // Unloading contacts (load weight ≠ 1) beside fully loaded ones: w is their smallest weight.
+  double unloading = 1.0;
+  bool loaded = false;
+  for (int r = 0; r < m; ++r) {
+    const double w = load_weight_[static_cast<std::size_t>(rows_solver_.row_contact(r))];
+    if (w != 1.0) unloading = std::min(unloading, w);
+    loaded = loaded || w == 1.0;
+  }
+  const bool blending = unloading != 1.0 && loaded;
+  const auto unloading_row = [&](int r) {
+    return blending && load_weight_[static_cast<std::size_t>(rows_solver_.row_contact(r))] != 1.0;
+  };
   // The nearest q̈ that keeps the contacts: q̈_d − Jᵀ (J Jᵀ)⁻¹ (J q̈_d + γ + k_v J v).
   acceleration_ = desired;
   if (m > 0) {
@@ -49,23 +95,27 @@ const VectorX& ContactInverseDynamics::torque(Data& data, ConstVectorRef q, Cons
   // The generalised force the motion needs, M q̈ + h + D q̇.
   base_force_.noalias() = data.mass_matrix * acceleration_;
   base_force_ += data.nonlinear + rows_solver_.damping_torque();
-  // The wrenches that carry the base at the least weighted norm Σ f² + Σ (n / ρ)²: λ = D J_b (J_bᵀ D J_b + μ I)⁻¹ f_b,
-  // D = diag(1 on force rows, ρ² on moment rows).
+  // The wrenches that carry the base: the least weighted norm split over all active contacts; when some contacts
+  // are unloading (load weight w ≠ 1), each of them carries a normal force w N / n at its frame origin (N: the
+  // split's total normal force, n: the active contacts) and the fully loaded contacts the rest, by the same split.
   multipliers_.setZero(m);
   if (m > 0) {
-    row_weight_.resize(m);
+    const Vector6 base_need = base_force_.head<6>();
+    least_norm_split(false, base_need);
+    double total_normal = 0.0;
+    int contacts = 0;
     for (int r = 0; r < m; ++r) {
-      const RowKind kind = rows_solver_.row_kind(r);
-      const bool force = kind == RowKind::Normal || kind == RowKind::Tangential || kind == RowKind::Tangential2;
-      row_weight_[r] = force ? 1.0 : moment_length_ * moment_length_;
+      if (rows_solver_.row_kind(r) == RowKind::Normal) total_normal += multipliers_[r];
+      if (r == 0 || rows_solver_.row_contact(r - 1) != rows_solver_.row_contact(r)) ++contacts;
     }
-    weighted_base_.resize(m, 6);
-    weighted_base_.noalias() = row_weight_.asDiagonal() * jacobian.leftCols<6>();
-    Matrix6 base_gram = jacobian.leftCols<6>().transpose() * weighted_base_;
-    base_gram.diagonal().array() += 1e-15 * base_gram.trace() / 6.0;
-    base_factor_.compute(base_gram);
-    const Vector6 weights = base_factor_.solve(Vector6(base_force_.head<6>()));
-    multipliers_.noalias() = weighted_base_ * weights;
+    if (blending) {
+      unloading_multipliers_.setZero(m);
+      for (int r = 0; r < m; ++r)
+        if (rows_solver_.row_kind(r) == RowKind::Normal && unloading_row(r))
+          unloading_multipliers_[r] = unloading * total_normal / contacts;
+      least_norm_split(true, base_need - jacobian.leftCols<6>().transpose() * unloading_multipliers_.head(m));
+      multipliers_.head(m) += unloading_multipliers_.head(m);
+    }
     base_force_.noalias() -= jacobian.transpose() * multipliers_;
   }
   // The joints carry the rest; the base gets nothing.

@@ -21,9 +21,24 @@
 // weighting. It imposes no centre of pressure or friction bound (no QP): the plan keeps the ZMP inside the
 // support (planning/zmp_preview.hpp). Consistent for sticking contacts (a sliding contact's friction is not in J).
 //
+// A load weight per contact (set_load_weight, 1 by default) unloads contacts smoothly: with w the smallest weight of
+// the active contacts whose weight is not 1 (the unloading ones, e.g. both soles of a foot about to lift), each of
+// them carries a pure normal force w N / n at its frame origin (N: the total normal force of the split above, n: the
+// number of active contacts; no tangential force, no moment), and the fully loaded (weight 1) contacts carry the
+// rest of the base's wrench by the split above over their rows alone (q̈ is still projected onto every active
+// contact's rows, so the simulator's KKT solve of τ returns these wrenches). At w = 1 with the ZMP midway between two feet
+// this is the split above; as w falls the unloading foot's centre of pressure stays at its origin and it asks no
+// friction (the split above gives every sole a share of the lateral force and of the pitch moment whatever its
+// load: measured, an unloading foot slipped at 1 % of its load, or tipped onto its toe edge at 13 %); at w = 0 it
+// carries nothing, and for a small negative w it pulls a little, so that its lift witness crosses zero and the
+// simulator releases it at the planned lift (docs/toe_walking.md, "One step"). Without a loaded contact the
+// weights are ignored.
+//
 // Workspaces are sized at construction; torque() does not allocate. Floating base only (the base's six velocity
 // coordinates first).
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -43,6 +58,11 @@ class ContactInverseDynamics {
   const VectorX& torque(Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef desired_acceleration,
                         const ContactModes& modes, const Ground& ground);
 
+  // The load weight of `contact` (an index of the contact set; finite, may be negative: see above). Throws
+  // ArgumentError naming the contact index or the weight.
+  void set_load_weight(int contact, double weight);
+  double load_weight(int contact) const { return load_weight_.at(static_cast<std::size_t>(contact)); }
+
   const VectorX& acceleration() const { return acceleration_; }   // the projected q̈ of the last call (nv)
   // The wrenches of the last call (first rows() entries), in ConstrainedDynamics' row order.
   Eigen::VectorBlock<const ConstrainedDynamics::RowVector> multipliers() const {
@@ -55,7 +75,12 @@ class ContactInverseDynamics {
   DriftControl drift_;
   double moment_length_;
   ConstrainedDynamics rows_solver_;
+  // One weighted least-norm split of a base wrench (6, base coordinates) over the active rows (all, or the loaded
+  // contacts') into multipliers_.
+  void least_norm_split(bool loaded_only, const Vector6& base_need);
+
   int rows_ = 0;
+  std::vector<double> load_weight_;   // per contact of the set (1 by default)
   VectorX zero_torque_;     // (nv)
   VectorX acceleration_;    // (nv)
   VectorX torque_;          // (nv)
@@ -64,6 +89,7 @@ class ContactInverseDynamics {
   ConstrainedDynamics::RowMatrix gram_;           // J Jᵀ (m × m)
   ConstrainedDynamics::RowVector residual_;       // J q̈_d + γ + k_v J v (m)
   ConstrainedDynamics::RowVector multipliers_;    // λ (m)
+  ConstrainedDynamics::RowVector unloading_multipliers_;   // the unloading contacts' normal forces (m)
   ConstrainedDynamics::RowVector row_weight_;     // W's diagonal (m)
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, ConstrainedDynamics::kMaxActiveRows, 6> weighted_base_;   // W J_b
   Eigen::LDLT<ConstrainedDynamics::RowMatrix> gram_factor_;

@@ -29,6 +29,8 @@ class ContactTrackingController final : public Controller {
               Eigen::Ref<VectorX> tau) override;
 
   const ContactInverseDynamics& inverse_dynamics() const { return dynamics_; }
+  // The load weight of one contact in the wrench split (ContactInverseDynamics::set_load_weight).
+  void set_load_weight(int contact, double weight) { dynamics_.set_load_weight(contact, weight); }
 
  private:
   const Model& model_;
