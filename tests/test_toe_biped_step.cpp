@@ -125,8 +125,7 @@ struct OneStep {
   FootstepPlan plan() const { return FootstepPlan(start, {{0, start[0] + Eigen::Vector2d(0.06, 0.0)}}); }
 };
 
-TEST_CASE("the toe biped moves its load off its right foot over the double support before a step: no event, the "
-          "unloading sole's force a pure normal force at its origin, the CoM on the plan",
+TEST_CASE("the toe biped unloads its right foot before a step, without an event",
           "[hybrid][spatial][simulator][footsteps][toe_biped]") {
   const OneStep one;
   const FootstepPlan plan = one.plan();
