@@ -86,6 +86,7 @@ StepRun run_plan(const Model& model, const ToeBipedFeet& feet, const Ground& gro
   ContactSimulator sim(model, feet.set, ground, {}, controller, ContactSimulatorOptions::from(io, drift, false));
   StepRun run;
   io.on_sample = [&](double t, const double* x, SampleKind) { run.samples.push_back(sim.sample(t, x)); };
+  // HEELTOE_DEBUG_STEPS=1 traces each event as it happens (the hidden step's chattering never ends the run).
   if (std::getenv("HEELTOE_DEBUG_STEPS"))
     io.on_event = [&](const Event& e) { std::fprintf(stderr, "event %.6f %s\n", e.time, sim.mode_name().c_str()); };
   const auto wall = std::chrono::steady_clock::now();
