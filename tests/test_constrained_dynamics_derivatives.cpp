@@ -109,7 +109,7 @@ TEST_CASE("KKT derivatives of the planar biped match central differences in ever
   const ContactSet set = test::maeba_contacts(model);
   std::mt19937 rng(31);
   // Two grounds: the left foot's heel and toe on different friction (the sole's moment carries friction).
-  const Ground ground({{-1e9, 0.0, 0.5}, {0.05, 0.0, 0.8}});
+  const Ground ground({{-1e9, 0.0, 0.5, "", Vector3::UnitZ()}, {0.05, 0.0, 0.8, "", Vector3::UnitZ()}});
   for (int sample = 0; sample < 4; ++sample) {
     const VectorX q = test::maeba_standing(model, 0.3 + 0.1 * sample) + test::random_vector(model.nq(), rng, 0.1);
     const VectorX v = test::random_vector(model.nv(), rng, 1.0);

@@ -56,7 +56,7 @@ TEST_CASE("Impact derivatives of the planar biped match central differences", "[
   const ContactSet set = test::maeba_contacts(model);
   const int right = set.index("right_sole"), left = set.index("left_sole");
   std::mt19937 rng(12);
-  const Ground ground({{-1e9, 0.0, 0.5}, {0.05, 0.0, 0.8}});
+  const Ground ground({{-1e9, 0.0, 0.5, "", Vector3::UnitZ()}, {0.05, 0.0, 0.8, "", Vector3::UnitZ()}});
   for (int sample = 0; sample < 4; ++sample) {
     const VectorX q = test::maeba_standing(model, 0.3 + 0.1 * sample) + test::random_vector(model.nq(), rng, 0.1);
     const VectorX v = test::random_vector(model.nv(), rng, 1.0);
