@@ -20,18 +20,15 @@
 #include "heeltoe/planning/gait_ik.hpp"
 #include "heeltoe/planning/toe_biped_stance.hpp"
 #include "heeltoe/planning/zmp_preview.hpp"
+#include "toe_biped_test_model.hpp"
 
 using namespace heeltoe;
+using test::hernandez;
+using test::event_log;
 
 namespace {
 
 constexpr double kGravity = 9.81;
-
-Model hernandez() {
-  Model m = load_urdf(HEELTOE_MODELS_DIR "/hernandez_biped/hernandez_biped.urdf", Base::Floating);
-  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
-  return m;
-}
 
 // The standing posture with the waist moved by `shift` (world, the waist level) and each leg's joints by the
 // closed-form IK that keeps its ankle where it stands.
@@ -52,16 +49,6 @@ VectorX shifted_posture(const Model& model, const VectorX& standing, const Vecto
     q[model.q_index(names[7])] = toe_up;
   }
   return q;
-}
-
-std::string event_log(const ContactSimulator& sim) {
-  std::ostringstream out;
-  for (const ContactEvent& e : sim.events()) {
-    out << e.time << ":";
-    for (const Witness& w : e.fired) out << " [" << sim.describe(w) << "]";
-    out << " -> " << sim.contacts().describe(e.after) << "; ";
-  }
-  return out.str();
 }
 
 }  // namespace

@@ -16,33 +16,20 @@
 #include "heeltoe/control/stance_pd.hpp"
 #include "heeltoe/hybrid/contact_simulator.hpp"
 #include "heeltoe/planning/toe_biped_stance.hpp"
+#include "toe_biped_test_model.hpp"
 
 using namespace heeltoe;
+using test::hernandez;
+using test::event_log;
 
 namespace {
 
 constexpr double kGravity = 9.81;
 
-Model hernandez() {
-  Model m = load_urdf(HEELTOE_MODELS_DIR "/hernandez_biped/hernandez_biped.urdf", Base::Floating);
-  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
-  return m;
-}
-
 struct Run {
   SimulationResult result;
   std::vector<ContactSample> samples;
 };
-
-std::string event_log(const ContactSimulator& sim) {
-  std::ostringstream out;
-  for (const ContactEvent& e : sim.events()) {
-    out << e.time << ":";
-    for (const Witness& w : e.fired) out << " [" << sim.describe(w) << "]";
-    out << " -> " << sim.contacts().describe(e.after) << "; ";
-  }
-  return out.str();
-}
 
 Run simulate_run(ContactSimulator& sim, const std::vector<double>& x0, double t_end, IntegratorOptions options) {
   Run run;

@@ -22,28 +22,14 @@
 #include "heeltoe/planning/gait_ik.hpp"
 #include "heeltoe/planning/toe_biped_stance.hpp"
 #include "heeltoe/planning/zmp_preview.hpp"
+#include "toe_biped_test_model.hpp"
 
 using namespace heeltoe;
+using test::hernandez;
+using test::event_log;
 
 namespace {
 
-constexpr double kGravity = 9.81;
-
-Model hernandez() {
-  Model m = load_urdf(HEELTOE_MODELS_DIR "/hernandez_biped/hernandez_biped.urdf", Base::Floating);
-  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
-  return m;
-}
-
-std::string event_log(const ContactSimulator& sim) {
-  std::ostringstream out;
-  for (const ContactEvent& e : sim.events()) {
-    out << e.time << ":";
-    for (const Witness& w : e.fired) out << " [" << sim.describe(w) << "]";
-    out << " -> " << sim.contacts().describe(e.after) << "; ";
-  }
-  return out.str();
-}
 
 // tests/test_hernandez_standing.cpp's gains: critically damped at 20 rad/s, the leg's pitch and roll joints 300 N m/rad.
 PdGains standing_gains(const Model& model, const VectorX& q) {

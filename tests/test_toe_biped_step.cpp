@@ -17,28 +17,15 @@
 #include "heeltoe/control/footstep_tracking.hpp"
 #include "heeltoe/hybrid/contact_simulator.hpp"
 #include "heeltoe/planning/toe_biped_walk.hpp"
+#include "toe_biped_test_model.hpp"
 
 using namespace heeltoe;
+using test::hernandez;
+using test::event_log;
 
 namespace {
 
 constexpr double kGravity = 9.81;
-
-Model hernandez() {
-  Model m = load_urdf(HEELTOE_MODELS_DIR "/hernandez_biped/hernandez_biped.urdf", Base::Floating);
-  m.set_gravity(Vector3(0.0, 0.0, -kGravity));
-  return m;
-}
-
-std::string event_log(const ContactSimulator& sim) {
-  std::ostringstream out;
-  for (const ContactEvent& e : sim.events()) {
-    out << e.time << ":";
-    for (const Witness& w : e.fired) out << " [" << sim.describe(w) << "]";
-    out << " -> " << sim.contacts().describe(e.after) << "; ";
-  }
-  return out.str();
-}
 
 // The rear soles' frame origins (x, y) at q (right, left).
 std::array<Eigen::Vector2d, 2> ankles_of(const Model& model, const ToeBipedFeet& feet, const VectorX& q) {
