@@ -21,6 +21,7 @@
 using namespace heeltoe;
 using test::hernandez;
 using test::event_log;
+using test::toe_biped_standing_gains;
 
 namespace {
 
@@ -63,19 +64,6 @@ void check_admissible(const Model& model, const ContactSet& set, const Ground& g
   }
 }
 
-// Gains: critically damped about each joint's own inertia in the tree (ω = 20 rad/s), but the hip, knee and ankle
-// pitch and roll joints stiffer than the robot tipping over its ankles (m g h = 9.3 kg × 9.81 × 0.55 m ≈ 50 N m/rad):
-// 300 N m/rad and 30 N m s/rad.
-PdGains toe_biped_standing_gains(const Model& model, const VectorX& q) {
-  PdGains gains = critically_damped_gains(model, q, 20.0);
-  for (const char* side : {"r_", "l_"})
-    for (const char* joint : {"hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"}) {
-      const int i = model.v_index(std::string(side) + joint);
-      gains.kp[i] = 300.0;
-      gains.kv[i] = 30.0;
-    }
-  return gains;
-}
 
 }  // namespace
 

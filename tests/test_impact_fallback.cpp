@@ -27,21 +27,11 @@
 using namespace heeltoe;
 using test::hernandez;
 using test::event_log;
+using test::toe_biped_standing_gains;
 
 namespace {
 
 
-// tests/test_hernandez_standing.cpp's gains: critically damped at 20 rad/s, the leg's pitch and roll joints 300 N m/rad.
-PdGains standing_gains(const Model& model, const VectorX& q) {
-  PdGains gains = critically_damped_gains(model, q, 20.0);
-  for (const char* side : {"r_", "l_"})
-    for (const char* joint : {"hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"}) {
-      const int i = model.v_index(std::string(side) + joint);
-      gains.kp[i] = 300.0;
-      gains.kv[i] = 30.0;
-    }
-  return gains;
-}
 
 }  // namespace
 
@@ -56,7 +46,7 @@ TEST_CASE("the toe biped pushed at 10 cm/s forward and 5 cm/s left runs 1 s thro
   for (int c : {feet.rear[0], feet.rear[1]}) stand[c] = ContactState::sticking_at(Vector3::Zero());
   anchor_sticking_contacts(model, data, feet.set, stand, q, ground);
   project_to_constraints(model, data, feet.set, stand, ground, q, v);
-  StancePdController controller(model, feet.set, {feet.rear[0], feet.rear[1]}, standing_gains(model, q), q);
+  StancePdController controller(model, feet.set, {feet.rear[0], feet.rear[1]}, toe_biped_standing_gains(model, q), q);
   v.segment<3>(3) = Vector3(0.10, 0.05, 0.0);
   forward_kinematics(model, data, q);
   project_to_constraints(model, data, feet.set, stand, ground, q, v);

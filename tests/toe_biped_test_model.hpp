@@ -1,10 +1,11 @@
 // The 16-DOF toe biped (models/hernandez_biped) on a floating base under gravity, and the event log of a contact
-// simulator's run for a failing check's message: shared by the toe biped's tests.
+// simulator's run for a failing check's message, the standing gains: shared by the toe biped's tests.
 #pragma once
 
 #include <sstream>
 #include <string>
 
+#include "heeltoe/control/pd_gravity.hpp"
 #include "heeltoe/hybrid/contact_simulator.hpp"
 #include "heeltoe/io/urdf.hpp"
 
@@ -27,6 +28,20 @@ inline std::string event_log(const heeltoe::ContactSimulator& sim) {
     out << " -> " << sim.contacts().describe(e.after) << "; ";
   }
   return out.str();
+}
+
+// Gains: critically damped about each joint's own inertia in the tree (ω = 20 rad/s), but the hip, knee and ankle
+// pitch and roll joints stiffer than the robot tipping over its ankles (m g h = 9.3 kg × 9.81 × 0.55 m ≈ 50 N m/rad):
+// 300 N m/rad and 30 N m s/rad.
+inline heeltoe::PdGains toe_biped_standing_gains(const heeltoe::Model& model, const heeltoe::VectorX& q) {
+  heeltoe::PdGains gains = heeltoe::critically_damped_gains(model, q, 20.0);
+  for (const char* side : {"r_", "l_"})
+    for (const char* joint : {"hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"}) {
+      const int i = model.v_index(std::string(side) + joint);
+      gains.kp[i] = 300.0;
+      gains.kv[i] = 30.0;
+    }
+  return gains;
 }
 
 }  // namespace heeltoe::test
