@@ -77,12 +77,9 @@ TEST_CASE("a chain of 20 000 links loads without recursion, in time linear in it
   CHECK(model.joint_name(20000) == "j19999");
   const double t_big = load_seconds(big), t_small = load_seconds(small);
   INFO("5000 links: " << t_small << " s, 20000 links: " << t_big << " s");
-  // Four times the links, four times the time (a quadratic loader takes sixteen).
+  // Four times the links, four times the time (a quadratic loader takes sixteen). The bound is relative only: an
+  // absolute one measured the machine (1.0 s of CPU read 1.2-1.4 s on a busy 2-core runner, loader unchanged).
   CHECK(t_big < 8.0 * t_small + 0.05);
-  // Most of it is urdfdom's own parse.
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  CHECK(t_big < 1.0);
-#endif
 }
 
 TEST_CASE("files that are not URDF documents are named with what is wrong", "[urdf]") {
