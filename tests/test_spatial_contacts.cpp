@@ -2,6 +2,7 @@
 // of any heading, against the closed form of Coulomb friction; the slip direction turning with the slip.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -313,4 +314,29 @@ TEST_CASE("spatial drift: projection puts a perturbed sole back flat at its anch
     CHECK(r.velocity < 1e-12);
     CHECK((q - rest).cwiseAbs().maxCoeff() < 1e-10);   // six rows fix all six coordinates: back where it was
   }
+}
+
+TEST_CASE("a sole's alternatives: its edges and corners (spatial), its heel and toe (sagittal)", "[contact][spatial]") {
+  const Model model = floating_box();
+  ContactSet set;
+  const int point = set.add_point(model, "tip", "bottom", ContactSpace::Spatial);
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const std::vector<int> family = set.with_alternatives(sole);
+  // The sole first, then its four edges and four corners, each once.
+  REQUIRE(family.size() == 9);
+  CHECK(family.front() == sole);
+  for (const char* name : {"heel", "right", "toe", "left"})
+    CHECK(std::count(family.begin(), family.end(), set.index(std::string("bottom.") + name)) == 1);
+  for (int k = 0; k < 4; ++k)
+    CHECK(std::count(family.begin(), family.end(), set.index("bottom.corner" + std::to_string(k))) == 1);
+  CHECK(set.with_alternatives(point) == std::vector<int>{point});
+  // A corner or an edge stands for nothing else.
+  CHECK(set.with_alternatives(set.index("bottom.toe")) == std::vector<int>{set.index("bottom.toe")});
+  // A sagittal sole: its heel and toe points.
+  const Model walker = test::maeba_biped();
+  const ContactSet planar = test::maeba_contacts(walker);
+  const int flat = planar.index("right_sole");
+  CHECK(planar.with_alternatives(flat) ==
+        std::vector<int>{flat, planar.index("right_sole.heel"), planar.index("right_sole.toe")});
+  CHECK_THROWS_WITH(set.with_alternatives(set.size()), Catch::Contains("contact index 10 is not in the set (10 contacts)"));
 }

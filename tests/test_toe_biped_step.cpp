@@ -145,6 +145,44 @@ TEST_CASE("the toe biped unloads its right foot before a step, without an event"
   CHECK(run.samples.back().forces[one.feet.rear[0]].normal < 0.02 * weight);
 }
 
+TEST_CASE("the toe biped lifts its right foot at the planned lift and swings it along the plan",
+          "[hybrid][spatial][simulator][footsteps][toe_biped]") {
+  const OneStep one;
+  const FootstepPlan plan = one.plan();
+  const double end = plan.landing_time(0) - 0.1;
+  const StepRun run = run_plan(one.model, one.feet, one.ground, one.q0, plan, end);
+  INFO(run.result.message);
+  INFO(run.log);
+  REQUIRE(run.result.completed());
+  // One foot event: the right foot's lift, at the instant its load weight crosses zero (the whole wrench of its sole
+  // reaches zero there and every margin with it; the foot's edges carry its weight too, so none of them takes its
+  // load instead: before that, the sole tipped onto its right edge, that edge took the full load and the foot chattered
+  // between its toe edge and a corner).
+  REQUIRE(run.foot_events.size() == 1);
+  CHECK(run.foot_events[0].foot == 0);
+  CHECK(run.foot_events[0].lifted);
+  CHECK(std::abs(run.foot_events[0].time - plan.lift_time(0)) < 1e-3);
+  // In the air at the end: none of the right foot's contacts (soles, edges, corners) is active; the left sole sticks.
+  for (int sole : {one.feet.rear[0], one.feet.toe[0]})
+    for (int i : one.feet.set.with_alternatives(sole)) CHECK_FALSE(run.final_modes[i].active());
+  CHECK(run.final_modes[one.feet.rear[1]].mode == ContactMode::Sticking);
+  // The swing ankle (the rear sole's origin) follows the plan's bump, 2 cm high.
+  Data data(one.model);
+  const Contact& right = one.feet.set[one.feet.rear[0]];
+  double swing_error = 0.0, height = 0.0;
+  for (const ContactSample& s : run.samples) {
+    if (s.time < plan.lift_time(0) + 0.02) continue;
+    forward_kinematics(one.model, data, s.q);
+    const Vector3 ankle = data.body_placement[right.body].act_point(right.placement.translation);
+    swing_error = std::max(swing_error, (ankle - plan.ankle(0, s.time)).norm());
+    height = std::max(height, ankle.z());
+  }
+  WARN("swing: ankle error " << swing_error << " m, height " << height << " m, CoM error " << run.com_error << " m");
+  CHECK(swing_error < 5e-3);
+  CHECK(height > 0.015);
+  CHECK(run.com_error < 1e-2);
+}
+
 // Hidden (the engine stops it, docs/toe_walking.md "One step"): the whole step. Run it with
 // heeltoe_tests "[!hide][footsteps]" or by its name.
 TEST_CASE("the toe biped takes one step forward: the right foot lifts and lands through the simulator's witnesses "

@@ -187,6 +187,21 @@ bool ContactSet::has(const std::string& name) const {
   return false;
 }
 
+std::vector<int> ContactSet::with_alternatives(int i) const {
+  if (i < 0 || i >= size())
+    throw ArgumentError("ContactSet::with_alternatives: contact index " + std::to_string(i) + " is not in the set (" +
+                        std::to_string(size()) + " contacts)");
+  const Contact& c = contacts_[i];
+  std::vector<int> family{i};
+  if (c.kind != ContactKind::Sole) return family;
+  // A sagittal sole's heel and toe points; a spatial sole's edges, then its corners.
+  for (int k : {c.heel_contact, c.toe_contact})
+    if (k >= 0) family.push_back(k);
+  family.insert(family.end(), c.edge_contacts.begin(), c.edge_contacts.end());
+  family.insert(family.end(), c.corner_contacts.begin(), c.corner_contacts.end());
+  return family;
+}
+
 int ContactSet::rows(int i, ContactMode mode) const {
   const bool sole = contacts_[i].kind == ContactKind::Sole, spatial = contacts_[i].spatial();
   if (contacts_[i].kind == ContactKind::Line) return mode == ContactMode::Off ? 0 : mode == ContactMode::Sliding ? 2 : 5;

@@ -9,10 +9,18 @@ FootstepTrackingController::FootstepTrackingController(const Model& model, const
                                                        const Ground& ground, const MotionReference& reference,
                                                        const FootstepPlan& plan, const PdGains& gains,
                                                        const DriftControl& drift)
-    : feet_(feet), plan_(plan), tracking_(model, feet.set, ground, reference, gains, drift) {}
+    : feet_(feet), plan_(plan), tracking_(model, feet.set, ground, reference, gains, drift) {
+  for (int foot = 0; foot < 2; ++foot)
+    for (int sole : {feet.rear[foot], feet.toe[foot]}) {
+      const std::vector<int> family = feet.set.with_alternatives(sole);
+      foot_contacts_[foot].insert(foot_contacts_[foot].end(), family.begin(), family.end());
+    }
+}
 
 bool FootstepTrackingController::foot_down(int foot, const ContactModes& modes) const {
-  return modes[feet_.rear[foot]].active() || modes[feet_.toe[foot]].active();
+  for (int i : foot_contacts_[foot])
+    if (modes[i].active()) return true;
+  return false;
 }
 
 double FootstepTrackingController::load_weight(int foot, double t) const {
@@ -21,11 +29,11 @@ double FootstepTrackingController::load_weight(int foot, double t) const {
 
 void FootstepTrackingController::torque(double t, ConstVectorRef q, ConstVectorRef v, const ContactSensors& sensors,
                                         Data& workspace, Eigen::Ref<VectorX> tau) {
-  // Each foot's weight on both its soles, then the tracking law.
+  // Each foot's weight on all its contacts (a foot tipped onto an edge unloads as the flat sole would), then the
+  // tracking law.
   for (int foot = 0; foot < 2; ++foot) {
     const double w = load_weight(foot, t);
-    tracking_.set_load_weight(feet_.rear[foot], w);
-    tracking_.set_load_weight(feet_.toe[foot], w);
+    for (int i : foot_contacts_[foot]) tracking_.set_load_weight(i, w);
   }
   tracking_.torque(t, q, v, sensors, workspace, tau);
 }

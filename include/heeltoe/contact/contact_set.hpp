@@ -149,6 +149,10 @@ class ContactSet {
   const std::vector<Contact>& contacts() const { return contacts_; }
   int index(const std::string& name) const;     // throws ArgumentError naming the contact if unknown
   bool has(const std::string& name) const;
+  // Contact i with the contacts that stand in for it when its foot tips or rolls, i first: a sole's heel and toe
+  // points (sagittal), or its edges and corners (spatial); any other contact alone. Throws ArgumentError for an
+  // index out of range.
+  std::vector<int> with_alternatives(int i) const;
 
   // Constraint rows of contact i in a mode (Point: Sticking 2, Sliding 1; Sole: Sticking 3, Sliding 2; Off 0;
   // spatial Point: Sticking 3, Sliding 1; spatial Sole: Sticking 6, Sliding 3; Line: Sticking 5, Sliding 2).

@@ -49,6 +49,9 @@ class FootstepTrackingController final : public Controller {
   const ToeBipedFeet& feet_;
   const FootstepPlan& plan_;
   ContactTrackingController tracking_;
+  // Each foot's contacts: both its soles with their edges and corners (the foot is down while any is active, and
+  // each carries the foot's load weight).
+  std::array<std::vector<int>, 2> foot_contacts_;
   std::array<bool, 2> down_{{true, true}};           // each foot on the ground at the last event
   std::array<double, 2> full_until_{{-1.0, -1.0}};   // weight 1 until this time (s), after a landing
   std::vector<FootEvent> foot_events_;
