@@ -29,12 +29,6 @@ using test::hernandez;
 using test::event_log;
 using test::toe_biped_standing_gains;
 
-namespace {
-
-
-
-}  // namespace
-
 TEST_CASE("the toe biped pushed at 10 cm/s forward and 5 cm/s left runs 1 s through its corner impacts",
           "[hybrid][spatial][impact][toe_biped]") {
   const Model model = hernandez();
@@ -90,8 +84,16 @@ VectorX shifted_posture(const Model& model, const VectorX& standing, const Vecto
 
 }  // namespace
 
-TEST_CASE("the toe biped's 7 cm weight shift passes through the right foot's slip and tip at t = 2.015 s",
-          "[hybrid][spatial][impact][toe_biped]") {
+namespace {
+
+// The 7 cm weight shift (ZMP 2 s centred, 1.5 s at y = 7 cm, 0.5 cm inside the left rear sole's centre line, then
+// back), run to `end` with the tracking controller's wrench limits on or off: its events and how it ended.
+struct ShiftRun {
+  SimulationResult result;
+  std::vector<ContactEvent> events;
+  std::string log;
+};
+ShiftRun seven_cm_shift(bool with_limits, double end) {
   const Model model = hernandez();
   ToeBipedFeet feet = toe_biped_feet(model);
   const Ground ground(0.0, 0.6);
@@ -121,6 +123,9 @@ TEST_CASE("the toe biped's 7 cm weight shift passes through the right foot's sli
   PdGains gains{VectorX::Constant(model.nv(), 400.0), VectorX::Constant(model.nv(), 40.0)};
   const DriftControl drift = DriftControl::critically_damped(20.0);
   ContactTrackingController controller(model, feet.set, ground, motion, gains, drift);
+  SoleWrenchLimits limits;
+  limits.active = with_limits;
+  controller.set_wrench_limits(limits);
   ContactModes stand = feet.set.all_off();
   for (int c : {feet.rear[0], feet.rear[1]}) stand[c] = ContactState::sticking_at(Vector3::Zero());
   anchor_sticking_contacts(model, data, feet.set, stand, q0, ground);
@@ -130,14 +135,38 @@ TEST_CASE("the toe biped's 7 cm weight shift passes through the right foot's sli
   io.sample_interval = dt;
   ContactSimulator sim(model, feet.set, ground, {}, controller, ContactSimulatorOptions::from(io, drift, false));
   const std::vector<double> x0 = sim.start(0.0, q0, v0, stand);
-  const SimulationResult result = simulate(sim, 0.0, x0, 2.02, io);
-  INFO(result.message);
-  INFO(event_log(sim));
-  CHECK(result.message.find("no admissible") == std::string::npos);
-  CHECK(result.message.find("SolverError") == std::string::npos);
-  CHECK(!sim.events().empty());   // the right foot did slip and tip
-  for (const ContactEvent& e : sim.events())
+  ShiftRun run;
+  run.result = simulate(sim, 0.0, x0, end, io);
+  run.events = sim.events();
+  run.log = event_log(sim);
+  return run;
+}
+
+}  // namespace
+
+TEST_CASE("the toe biped's 7 cm weight shift passes through the right foot's slip and tip at t = 2.015 s",
+          "[hybrid][spatial][impact][toe_biped]") {
+  // The plain split (no wrench limits) asks the unloading right foot for a wrench outside its sole: it slips and
+  // tips, and the impact map's enumeration finds no admissible set there (its direct solve answers).
+  const ShiftRun run = seven_cm_shift(false, 2.02);
+  INFO(run.result.message);
+  INFO(run.log);
+  CHECK(run.result.message.find("no admissible") == std::string::npos);
+  CHECK(run.result.message.find("SolverError") == std::string::npos);
+  CHECK(!run.events.empty());   // the right foot did slip and tip
+  for (const ContactEvent& e : run.events)
     if (e.passage_steps == 0) CHECK(e.energy_after <= e.energy_before + 1e-9 * std::abs(e.energy_before));
+}
+
+TEST_CASE("with the wrench limits the toe biped's 7 cm weight shift runs without a slip or a tip",
+          "[hybrid][spatial][control][toe_biped]") {
+  // The same shift, the split's sole wrenches clamped into their admissible sets (control/sole_wrench_limits.hpp):
+  // the unloading foot is never asked for more than its sole can give, and the whole shift runs without an event.
+  const ShiftRun run = seven_cm_shift(true, 5.5);
+  INFO(run.result.message);
+  INFO(run.log);
+  REQUIRE(run.result.completed());
+  CHECK(run.events.empty());
 }
 
 TEST_CASE("the pushed toe biped's impact at t = 18.3 ms, where no enumerated assignment is admissible: plastic, "

@@ -75,7 +75,9 @@ StepRun run_plan(const Model& model, const ToeBipedFeet& feet, const Ground& gro
   io.on_sample = [&](double t, const double* x, SampleKind) { run.samples.push_back(sim.sample(t, x)); };
   // HEELTOE_DEBUG_STEPS=1 traces each event as it happens (the hidden step's chattering never ends the run).
   if (std::getenv("HEELTOE_DEBUG_STEPS"))
-    io.on_event = [&](const Event& e) { std::fprintf(stderr, "event %.6f %s\n", e.time, sim.mode_name().c_str()); };
+    io.on_event = [&](const Event& e) {
+      std::fprintf(stderr, "event %.6f [%s] -> %s\n", e.time, e.condition.c_str(), sim.mode_name().c_str());
+    };
   const auto wall = std::chrono::steady_clock::now();
   const std::vector<double> x0 = sim.start(0.0, q, v, stand);
   run.result = simulate(sim, 0.0, x0, end > 0.0 ? end : motion.end(), io);

@@ -21,6 +21,9 @@ ContactInverseDynamics::ContactInverseDynamics(const Model& model, const Contact
       torque_(VectorX::Zero(model.nv())),
       scratch_(VectorX::Zero(model.nv())),
       base_force_(VectorX::Zero(model.nv())) {
+  stack_ = MatrixX::Zero(contacts.max_rows() + 6, model.nv());
+  correction_ = VectorX::Zero(model.nv());
+  on_path_.assign(static_cast<std::size_t>(model.nv()), 0);
   if (!(moment_length > 0.0) || !std::isfinite(moment_length))
     throw ArgumentError("ContactInverseDynamics: moment_length must be positive and finite (m)");
   if (model.njoints() < 1 || model.joint_type(1) != JointType::Floating || model.v_index(1) != 0)
@@ -36,6 +39,90 @@ void ContactInverseDynamics::set_load_weight(int contact, double weight) {
     throw ArgumentError("ContactInverseDynamics::set_load_weight: the weight of contact " + std::to_string(contact) +
                         " is not finite");
   load_weight_[static_cast<std::size_t>(contact)] = weight;
+}
+
+void ContactInverseDynamics::set_wrench_limits(const SoleWrenchLimits& limits) {
+  if (!(limits.cop_margin >= 0.0) || !std::isfinite(limits.cop_margin))
+    throw ArgumentError("ContactInverseDynamics::set_wrench_limits: cop_margin must be non-negative and finite (m)");
+  if (!(limits.friction_scale > 0.0 && limits.friction_scale <= 1.0))
+    throw ArgumentError("ContactInverseDynamics::set_wrench_limits: friction_scale must be in (0, 1]");
+  if (!(limits.min_load_share >= 0.0 && limits.min_load_share < 1.0))
+    throw ArgumentError("ContactInverseDynamics::set_wrench_limits: min_load_share must be in [0, 1)");
+  limits_ = limits;
+}
+
+bool ContactInverseDynamics::limit_wrenches(const Data& data, const Ground& ground) {
+  const ContactSet& contacts = rows_solver_.contacts();
+  bool moved = false;
+  // The mean normal force of the active contacts: a fully loaded sole presses with at least its share of it.
+  double total_normal = 0.0;
+  int active = 0;
+  for (int r = 0; r < rows_; ++r) {
+    if (rows_solver_.row_kind(r) == RowKind::Normal) total_normal += multipliers_[r];
+    if (r == 0 || rows_solver_.row_contact(r - 1) != rows_solver_.row_contact(r)) ++active;
+  }
+  const double floor = limits_.min_load_share * std::max(total_normal, 0.0) / std::max(active, 1);
+  for (int r0 = 0, r1 = 0; r0 < rows_; r0 = r1) {
+    const int index = rows_solver_.row_contact(r0);
+    for (r1 = r0; r1 < rows_ && rows_solver_.row_contact(r1) == index; ++r1) {
+    }
+    const Contact& c = contacts[index];
+    if (c.kind != ContactKind::Sole || !c.spatial() || r1 - r0 != 6) continue;   // sticking spatial soles only
+    // The sole's wrench at its origin from its rows' multipliers (the rows' directions: spatial_rows.cpp).
+    const Transform& body = data.body_placement[c.body];
+    const Vector3 origin = body.act_point(c.placement.translation);
+    const GroundPlane& plane = ground.plane_under(origin);
+    const Vector3 n = plane.normal(), t1 = plane.tangent1(), t2 = plane.tangent2();
+    const auto direction = [&](RowKind kind) {
+      switch (kind) {
+        case RowKind::Normal: case RowKind::Yaw: return n;
+        case RowKind::Tangential: case RowKind::Roll: return t1;
+        default: return t2;
+      }
+    };
+    const auto is_force = [](RowKind kind) {
+      return kind == RowKind::Normal || kind == RowKind::Tangential || kind == RowKind::Tangential2;
+    };
+    Vector3 force = Vector3::Zero(), torque = Vector3::Zero();
+    for (int r = r0; r < r1; ++r)
+      (is_force(rows_solver_.row_kind(r)) ? force : torque) += multipliers_[r] * direction(rows_solver_.row_kind(r));
+    const double min_normal = load_weight_[static_cast<std::size_t>(index)] == 1.0 ? floor : -INFINITY;
+    if (!clamp_sole_wrench(c, body.rotation * c.placement.rotation, ground.friction(origin.x()), limits_, min_normal,
+                           force, torque))
+      continue;
+    for (int r = r0; r < r1; ++r)
+      multipliers_[r] = (is_force(rows_solver_.row_kind(r)) ? force : torque).dot(direction(rows_solver_.row_kind(r)));
+    moved = true;
+  }
+  return moved;
+}
+
+void ContactInverseDynamics::balance_base(const Data& data) {
+  // δ = Sᵀ (S Sᵀ)⁻¹ [0; e], S = [J; M_b], e = J_bᵀ λ − (M_b q̈ + h_b + D_b q̇): the least-norm change of q̈ that
+  // keeps J q̈ and makes the base's rows balance λ.
+  const int m = rows_, k = m + 6;
+  const auto jacobian = rows_solver_.row_jacobian();
+  stack_.topRows(m) = jacobian;
+  stack_.middleRows(m, 6) = data.mass_matrix.topRows<6>();
+  // Only the base and the joints that support an active contact move: a limb off the ground (a toe in the air, the
+  // torso, the swing leg) keeps its asked acceleration.
+  std::fill(on_path_.begin(), on_path_.end(), 0);
+  for (int r = 0; r < m; ++r)
+    for (int j = rows_solver_.contacts()[rows_solver_.row_contact(r)].body; j > 0; j = model_.parent(j))
+      for (int col = model_.v_index(j); col < model_.v_index(j) + model_.joint_nv(j); ++col) on_path_[col] = 1;
+  for (int col = 0; col < model_.nv(); ++col)
+    if (!on_path_[col]) stack_.col(col).head(k).setZero();
+  stack_gram_.resize(k, k);
+  stack_gram_.noalias() = stack_.topRows(k) * stack_.topRows(k).transpose();
+  stack_gram_.diagonal().array() += 1e-15 * stack_gram_.trace() / k;
+  stack_rhs_.setZero(k);
+  stack_rhs_.tail<6>().noalias() = jacobian.leftCols<6>().transpose() * multipliers_.head(m);
+  stack_rhs_.tail<6>() -= base_force_.head<6>();
+  stack_factor_.compute(stack_gram_);
+  stack_factor_.solveInPlace(stack_rhs_);
+  correction_.noalias() = stack_.topRows(k).transpose() * stack_rhs_;
+  acceleration_ += correction_;
+  base_force_.noalias() += data.mass_matrix * correction_;
 }
 
 void ContactInverseDynamics::least_norm_split(bool loaded_only, const Vector6& base_need) {
@@ -99,6 +186,7 @@ const VectorX& ContactInverseDynamics::torque(Data& data, ConstVectorRef q, Cons
   // are unloading (load weight w ≠ 1), each of them carries a normal force w N / n at its frame origin (N: the
   // split's total normal force, n: the active contacts) and the fully loaded contacts the rest, by the same split.
   multipliers_.setZero(m);
+  clamped_ = false;
   if (m > 0) {
     const Vector6 base_need = base_force_.head<6>();
     least_norm_split(false, base_need);
@@ -116,6 +204,9 @@ const VectorX& ContactInverseDynamics::torque(Data& data, ConstVectorRef q, Cons
       least_norm_split(true, base_need - jacobian.leftCols<6>().transpose() * unloading_multipliers_.head(m));
       multipliers_.head(m) += unloading_multipliers_.head(m);
     }
+    // Each sole's wrench into its admissible set; the base then balances the clamped wrenches.
+    clamped_ = limits_.active && limit_wrenches(data, ground);
+    if (clamped_) balance_base(data);
     base_force_.noalias() -= jacobian.transpose() * multipliers_;
   }
   // The joints carry the rest; the base gets nothing.

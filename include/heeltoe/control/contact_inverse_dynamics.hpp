@@ -18,8 +18,15 @@
 // γ and drift gain k_v as the simulator's KKT solve), so with λ in the range of the rows the forward dynamics of τ
 // returns q̈ and λ (the KKT solution is unique): the projection of Righetti et al., "Optimal distribution of contact
 // forces with inverse-dynamics control", IJRR 32(3), 2013, with the least-norm distribution in place of their
-// weighting. It imposes no centre of pressure or friction bound (no QP): the plan keeps the ZMP inside the
-// support (planning/zmp_preview.hpp). Consistent for sticking contacts (a sliding contact's friction is not in J).
+// weighting. Consistent for sticking contacts (a sliding contact's friction is not in J).
+//
+// Wrench limits (no QP): a sticking sole's wrench of the split whose centre of pressure, friction or yaw moment
+// leaves the sole's admissible set shrunk by the limits (sole_wrench_limits.hpp) is clamped back into it, and q̈ then
+// moves by the least-norm δ with J δ = 0 and M_b δ = J_bᵀ λ − (M_b q̈ + h_b + D_b q̇) (δ nonzero on the base and the
+// joints of the contacts' support paths only: a limb in the air keeps its asked acceleration), so that the base's equation
+// holds with the clamped wrenches and the simulator's KKT solve still returns them: the base then accelerates
+// otherwise than asked (the feedback of the next instants corrects it) instead of a foot tipping or slipping. While
+// the plan keeps the ZMP inside the support (planning/zmp_preview.hpp) no wrench is clamped.
 //
 // A load weight per contact (set_load_weight, 1 by default) unloads contacts smoothly: with w the smallest weight of
 // the active contacts whose weight is not 1 (the unloading ones, e.g. both soles of a foot about to lift), each of
@@ -43,6 +50,7 @@
 #include <Eigen/Cholesky>
 
 #include "heeltoe/contact/constrained_dynamics.hpp"
+#include "heeltoe/control/sole_wrench_limits.hpp"
 
 namespace heeltoe {
 
@@ -52,6 +60,13 @@ class ContactInverseDynamics {
   // moment_length ρ (m, > 0).
   ContactInverseDynamics(const Model& model, const ContactSet& contacts, const DriftControl& drift = {},
                          double moment_length = 0.01);
+
+  // The limits the split's sole wrenches are clamped to (default: 1 cm inside every edge, 0.8 of the friction
+  // cone and of the yaw bound). Throws ArgumentError for a negative or non-finite margin or a scale outside (0, 1].
+  void set_wrench_limits(const SoleWrenchLimits& limits);
+  const SoleWrenchLimits& wrench_limits() const { return limits_; }
+  // Whether the last torque() clamped a wrench.
+  bool clamped() const { return clamped_; }
 
   // τ (nv; zero on the base) for the desired acceleration at (q, v) with the active contacts of `modes`. Leaves the
   // kinematics at (q, v) in `data`. Throws SolverError when the active rows are redundant (ConstrainedDynamics).
@@ -78,7 +93,22 @@ class ContactInverseDynamics {
   // One weighted least-norm split of a base wrench (6, base coordinates) over the active rows (all, or the loaded
   // contacts') into multipliers_.
   void least_norm_split(bool loaded_only, const Vector6& base_need);
+  // The split's sticking sole wrenches clamped to the limits (data: kinematics at q); whether any moved.
+  bool limit_wrenches(const Data& data, const Ground& ground);
+  // q̈ and M q̈ + h + D q̇ moved so that the base's rows balance the clamped wrenches, the contacts still held.
+  void balance_base(const Data& data);
 
+  using StackMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                    ConstrainedDynamics::kMaxActiveRows + 6, ConstrainedDynamics::kMaxActiveRows + 6>;
+  using StackVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, ConstrainedDynamics::kMaxActiveRows + 6, 1>;
+  SoleWrenchLimits limits_;
+  bool clamped_ = false;
+  MatrixX stack_;                         // [J; M_b] ((m + 6) × nv)
+  StackMatrix stack_gram_;                // [J; M_b] [J; M_b]ᵀ
+  StackVector stack_rhs_;                 // [0; J_bᵀ λ − (M_b q̈ + h_b + D_b q̇)]
+  Eigen::LDLT<StackMatrix> stack_factor_;
+  VectorX correction_;                    // δ (nv)
+  std::vector<char> on_path_;             // per velocity coordinate: on an active contact's support path
   int rows_ = 0;
   std::vector<double> load_weight_;   // per contact of the set (1 by default)
   VectorX zero_torque_;     // (nv)

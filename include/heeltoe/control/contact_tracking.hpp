@@ -31,6 +31,8 @@ class ContactTrackingController final : public Controller {
   const ContactInverseDynamics& inverse_dynamics() const { return dynamics_; }
   // The load weight of one contact in the wrench split (ContactInverseDynamics::set_load_weight).
   void set_load_weight(int contact, double weight) { dynamics_.set_load_weight(contact, weight); }
+  // The limits of the split's sole wrenches (ContactInverseDynamics::set_wrench_limits).
+  void set_wrench_limits(const SoleWrenchLimits& limits) { dynamics_.set_wrench_limits(limits); }
 
  private:
   const Model& model_;

@@ -5,7 +5,8 @@
 // does too and the simulator's lift witness releases it. The contact changes happen only through the engine's
 // witnesses; the controller sees them in its event hook (on_event), logs each foot's lift and landing, and from a
 // landing on gives the landed foot the weight 1 (it carries load at once, even when it touched down before the
-// plan's landing) until that foot's next shift.
+// plan's landing) until that foot's next shift. A foot's weight is on all its contacts: both soles and their edges
+// and corners (a foot tipped onto an edge unloads as its flat sole would).
 //
 // Smooth in (t, q, v) between events (the weights are continuous, piecewise linear in t); torque() allocates nothing.
 #pragma once
