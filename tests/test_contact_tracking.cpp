@@ -31,27 +31,6 @@ namespace {
 
 constexpr double kGravity = 9.81;
 
-// The standing posture with the waist moved by `shift` (world, the waist level) and each leg's joints by the
-// closed-form IK that keeps its ankle where it stands.
-VectorX shifted_posture(const Model& model, const VectorX& standing, const Vector3& shift, double toe_up) {
-  Data data(model);
-  forward_kinematics(model, data, standing);
-  VectorX q = standing;
-  q.head<3>() += shift;
-  const BipedLegs legs;
-  const LegGeometry leg;
-  for (int side = 0; side < 2; ++side) {
-    const Frame& ankle = model.frame(model.frame_index(side == 0 ? legs.right_ankle : legs.left_ankle));
-    const Vector3 a = data.body_placement[ankle.body].act_point(ankle.placement.translation);
-    const Vector3 hip = q.head<3>() + Vector3(0.0, side == 0 ? -leg.hip_lateral : leg.hip_lateral, 0.0);
-    const LegIk ik = leg_ik_flat_foot(leg, a - hip);
-    const std::vector<std::string>& names = side == 0 ? legs.right : legs.left;
-    for (int k = 0; k < 8; ++k) q[model.q_index(names[k])] = ik.q[k];
-    q[model.q_index(names[7])] = toe_up;
-  }
-  return q;
-}
-
 }  // namespace
 
 TEST_CASE("contact inverse dynamics: the simulator's KKT solve of its torques returns the projected acceleration, "
@@ -131,30 +110,13 @@ TEST_CASE("the toe biped shifts its weight toward its left foot and back along a
   const ToeBipedStance stance;
   VectorX q0 = toe_biped_standing(model, stance), v0 = VectorX::Zero(model.nv());
   Data data(model);
-  const Vector3 com0 = center_of_mass(model, data, q0);
-  // The lateral ZMP: 2 s centred (a lead-in longer than the 1.6 s preview, so that the plan starts at rest: with
-  // 0.5 s, the step ahead kicks the plan's ZMP 7.6 cm to the right within 10 ms), 1.5 s at 4 cm to the left (the
-  // left rear sole's centre line is at 7.5 cm), 2 s centred again; the CoM by preview control of the cart-table at
-  // the CoM's height.
+  // The ZMP 2 s centred, 1.5 s at 4 cm to the left (the left rear sole's centre line is at 7.5 cm), 2 s centred.
   const double dt = 0.005;
-  std::vector<double> zmp(400, 0.0);
-  zmp.insert(zmp.end(), 300, 0.04);
-  zmp.insert(zmp.end(), 400, 0.0);
-  ZmpPreviewParameters preview;
-  preview.com_height = com0.z();
-  preview.time_step = dt;
-  const CartTablePlan plan = plan_cart_table(ZmpPreview(preview), zmp);
-  // The reference: the waist moved with the CoM (two corrections of the waist for the legs' share of the CoM).
-  std::vector<VectorX> reference;
-  for (std::size_t k = 0; k < zmp.size(); ++k) {
-    const Vector3 target(com0.x(), com0.y() + plan.com[k].x(), com0.z());
-    Vector3 shift(0.0, plan.com[k].x(), 0.0);
-    for (int pass = 0; pass < 2; ++pass) {
-      const Vector3 com = center_of_mass(model, data, shifted_posture(model, q0, shift, stance.toe_up));
-      shift.head<2>() += (target - com).head<2>();
-    }
-    reference.push_back(shifted_posture(model, q0, shift, stance.toe_up));
-  }
+  const test::WeightShift shift = test::weight_shift_reference(model, q0, stance.toe_up, 0.04, dt);
+  const std::vector<double>& zmp = shift.zmp;
+  const CartTablePlan& plan = shift.plan;
+  const Vector3 com0 = shift.com0;
+  const std::vector<VectorX>& reference = shift.reference;
   const MotionReference motion(model, 0.0, dt, reference);
   // Computed torque at 20 rad/s, critically damped, on every coordinate.
   PdGains gains{VectorX::Constant(model.nv(), 400.0), VectorX::Constant(model.nv(), 40.0)};

@@ -62,30 +62,6 @@ TEST_CASE("the toe biped pushed at 10 cm/s forward and 5 cm/s left runs 1 s thro
 
 namespace {
 
-// tests/test_contact_tracking.cpp's weight shift: the waist moved by `shift` and each leg by the closed-form IK.
-VectorX shifted_posture(const Model& model, const VectorX& standing, const Vector3& shift, double toe_up) {
-  Data data(model);
-  forward_kinematics(model, data, standing);
-  VectorX q = standing;
-  q.head<3>() += shift;
-  const BipedLegs legs;
-  const LegGeometry leg;
-  for (int side = 0; side < 2; ++side) {
-    const Frame& ankle = model.frame(model.frame_index(side == 0 ? legs.right_ankle : legs.left_ankle));
-    const Vector3 a = data.body_placement[ankle.body].act_point(ankle.placement.translation);
-    const Vector3 hip = q.head<3>() + Vector3(0.0, side == 0 ? -leg.hip_lateral : leg.hip_lateral, 0.0);
-    const LegIk ik = leg_ik_flat_foot(leg, a - hip);
-    const std::vector<std::string>& names = side == 0 ? legs.right : legs.left;
-    for (int k = 0; k < 8; ++k) q[model.q_index(names[k])] = ik.q[k];
-    q[model.q_index(names[7])] = toe_up;
-  }
-  return q;
-}
-
-}  // namespace
-
-namespace {
-
 // The 7 cm weight shift (ZMP 2 s centred, 1.5 s at y = 7 cm, 0.5 cm inside the left rear sole's centre line, then
 // back), run to `end` with the tracking controller's wrench limits on or off: its events and how it ended.
 struct ShiftRun {
@@ -100,25 +76,8 @@ ShiftRun seven_cm_shift(bool with_limits, double end) {
   const ToeBipedStance stance;
   VectorX q0 = toe_biped_standing(model, stance), v0 = VectorX::Zero(model.nv());
   Data data(model);
-  const Vector3 com0 = center_of_mass(model, data, q0);
   const double dt = 0.005;
-  std::vector<double> zmp(400, 0.0);
-  zmp.insert(zmp.end(), 300, 0.07);
-  zmp.insert(zmp.end(), 400, 0.0);
-  ZmpPreviewParameters preview;
-  preview.com_height = com0.z();
-  preview.time_step = dt;
-  const CartTablePlan plan = plan_cart_table(ZmpPreview(preview), zmp);
-  std::vector<VectorX> reference;
-  for (std::size_t k = 0; k < zmp.size(); ++k) {
-    const Vector3 target(com0.x(), com0.y() + plan.com[k].x(), com0.z());
-    Vector3 shift(0.0, plan.com[k].x(), 0.0);
-    for (int pass = 0; pass < 2; ++pass) {
-      const Vector3 com = center_of_mass(model, data, shifted_posture(model, q0, shift, stance.toe_up));
-      shift.head<2>() += (target - com).head<2>();
-    }
-    reference.push_back(shifted_posture(model, q0, shift, stance.toe_up));
-  }
+  const std::vector<VectorX> reference = test::weight_shift_reference(model, q0, stance.toe_up, 0.07, dt).reference;
   const MotionReference motion(model, 0.0, dt, reference);
   PdGains gains{VectorX::Constant(model.nv(), 400.0), VectorX::Constant(model.nv(), 40.0)};
   const DriftControl drift = DriftControl::critically_damped(20.0);

@@ -1,13 +1,20 @@
 // The 16-DOF toe biped (models/hernandez_biped) on a floating base under gravity, and the event log of a contact
-// simulator's run for a failing check's message, the standing gains: shared by the toe biped's tests.
+// simulator's run for a failing check's message, the standing gains, a lateral weight shift's whole-body
+// reference: shared by the toe biped's tests.
 #pragma once
 
+#include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "heeltoe/algorithms/center_of_mass.hpp"
+#include "heeltoe/algorithms/kinematics.hpp"
 #include "heeltoe/control/pd_gravity.hpp"
 #include "heeltoe/hybrid/contact_simulator.hpp"
 #include "heeltoe/io/urdf.hpp"
+#include "heeltoe/planning/gait_ik.hpp"
+#include "heeltoe/planning/zmp_preview.hpp"
 
 namespace heeltoe::test {
 
@@ -42,6 +49,66 @@ inline heeltoe::PdGains toe_biped_standing_gains(const heeltoe::Model& model, co
       gains.kv[i] = 30.0;
     }
   return gains;
+}
+
+// The standing posture with the waist moved by `shift` (world, the waist level) and each leg's joints by the
+// closed-form IK that keeps its ankle where it stands, the toes at `toe_up`.
+inline heeltoe::VectorX shifted_posture(const heeltoe::Model& model, const heeltoe::VectorX& standing,
+                                        const heeltoe::Vector3& shift, double toe_up) {
+  using namespace heeltoe;
+  Data data(model);
+  forward_kinematics(model, data, standing);
+  VectorX q = standing;
+  q.head<3>() += shift;
+  const BipedLegs legs;
+  const LegGeometry leg;
+  for (int side = 0; side < 2; ++side) {
+    const Frame& ankle = model.frame(model.frame_index(side == 0 ? legs.right_ankle : legs.left_ankle));
+    const Vector3 a = data.body_placement[ankle.body].act_point(ankle.placement.translation);
+    const Vector3 hip = q.head<3>() + Vector3(0.0, side == 0 ? -leg.hip_lateral : leg.hip_lateral, 0.0);
+    const LegIk ik = leg_ik_flat_foot(leg, a - hip);
+    const std::vector<std::string>& names = side == 0 ? legs.right : legs.left;
+    for (int k = 0; k < 8; ++k) q[model.q_index(names[k])] = ik.q[k];
+    q[model.q_index(names[7])] = toe_up;
+  }
+  return q;
+}
+
+// A lateral weight shift's reference every `dt`: the ZMP 2 s centred (a lead-in longer than the 1.6 s preview, so
+// that the plan starts at rest), 1.5 s at y = `zmp_y` (m, + to the left), 2 s centred again; the CoM by preview
+// control of the cart-table at the CoM's height; the waist moved with the CoM (two corrections of the waist for the
+// legs' share of the CoM), the legs by shifted_posture.
+struct WeightShift {
+  std::vector<double> zmp;                   // the ZMP reference (lateral, m, from the start's CoM)
+  heeltoe::CartTablePlan plan;               // the cart-table's CoM and ZMP (lateral)
+  heeltoe::Vector3 com0;                     // the start's CoM (m)
+  std::vector<heeltoe::VectorX> reference;   // the configurations, every dt
+};
+inline WeightShift weight_shift_reference(const heeltoe::Model& model, const heeltoe::VectorX& q0, double toe_up,
+                                          double zmp_y, double dt) {
+  using namespace heeltoe;
+  Data data(model);
+  WeightShift shift_plan;
+  const Vector3 com0 = shift_plan.com0 = center_of_mass(model, data, q0);
+  std::vector<double> zmp(static_cast<std::size_t>(std::lround(2.0 / dt)), 0.0);
+  zmp.insert(zmp.end(), static_cast<std::size_t>(std::lround(1.5 / dt)), zmp_y);
+  zmp.insert(zmp.end(), static_cast<std::size_t>(std::lround(2.0 / dt)), 0.0);
+  ZmpPreviewParameters preview;
+  preview.com_height = com0.z();
+  preview.time_step = dt;
+  const CartTablePlan plan = shift_plan.plan = plan_cart_table(ZmpPreview(preview), zmp);
+  std::vector<VectorX>& reference = shift_plan.reference;
+  for (std::size_t k = 0; k < zmp.size(); ++k) {
+    const Vector3 target(com0.x(), com0.y() + plan.com[k].x(), com0.z());
+    Vector3 shift(0.0, plan.com[k].x(), 0.0);
+    for (int pass = 0; pass < 2; ++pass) {
+      const Vector3 com = center_of_mass(model, data, shifted_posture(model, q0, shift, toe_up));
+      shift.head<2>() += (target - com).head<2>();
+    }
+    reference.push_back(shifted_posture(model, q0, shift, toe_up));
+  }
+  shift_plan.zmp = zmp;
+  return shift_plan;
 }
 
 }  // namespace heeltoe::test
