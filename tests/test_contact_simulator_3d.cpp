@@ -292,3 +292,55 @@ TEST_CASE("the right-hand side of a floating box whose spatial contact slides do
   });
   CHECK(allocations == 0);
 }
+
+namespace {
+
+// A yaw torque about the vertical through the box's centre that grows at `rate` (N m/s).
+class YawRamp final : public Controller {
+ public:
+  explicit YawRamp(double rate) : rate_(rate) {}
+  void torque(double t, ConstVectorRef, ConstVectorRef, const ContactSensors&, Data&, Eigen::Ref<VectorX> tau) override {
+    tau.setZero();
+    tau[2] = rate_ * t;   // base frame = world while the box stays upright
+  }
+
+ private:
+  double rate_;
+};
+
+}  // namespace
+
+// Hidden: the engine has no spinning mode for a sole yet (docs/contact.md, "Sliding friction of a sole"): at the
+// onset the mode choice finds no consistent mode and Painlevé's rule gives up after 0.1 s of time-stepping
+// ("no consistent contact modes after 1000 time-stepping steps", measured). Run it by name.
+TEST_CASE("spin onset: a box twisted by a growing yaw torque starts spinning when it reaches K rho m g",
+          "[.][hybrid][spatial][simulator][spin]") {
+  const Model model = floating_box();
+  ContactSet set;
+  const int sole = set.add_sole_rectangle(model, "bottom", "bottom", -0.25, 0.25, -0.1, 0.1);
+  const double K = 0.5;
+  const Ground ground(0.0, K);
+  VectorX q = model.neutral_configuration(), v = VectorX::Zero(model.nv());
+  q[2] = 0.1;
+  ContactModes proposed = set.all_off();
+  proposed[sole] = ContactState::sticking_at(Vector3::Zero());
+  IntegratorOptions io;
+  io.sample_interval = 0.01;
+  const double rate = 2.0;   // N m/s
+  YawRamp twist(rate);
+  ContactSimulator sim(model, set, ground, {}, twist, simulator_options(io));
+  const std::vector<double> x0 = sim.start(0.0, q, v, proposed);
+  const Run run = simulate_run(sim, x0, 1.5, io);
+  INFO(run.result.message);
+  REQUIRE(run.result.completed());
+  // Sticking until the yaw torque reaches the torsion bound K ρ m g, then spinning about the centre: one spin event
+  // at t* = K ρ m g / rate, no translation, and the yaw rate of I_zz ψ̈ = τ(t) − K ρ m g, ψ̇ = rate (t − t*)² / 2 I_zz.
+  const double bound = K * set[sole].torsion_radius * model.total_mass() * kGravity, onset = bound / rate;
+  REQUIRE(!sim.events().empty());
+  CHECK(fired(sim.events().front(), WitnessKind::Spin));
+  CHECK(std::abs(sim.events().front().time - onset) < 1e-6);
+  const double izz = 0.04833333333333333;
+  const ContactSample& last = run.samples.back();
+  CHECK(std::abs(last.v[2] - rate * std::pow(last.time - onset, 2) / (2.0 * izz)) < 1e-6);
+  CHECK(last.q.head<2>().norm() < 1e-9);
+}
