@@ -9,6 +9,11 @@ void check_vector(ConstVectorRef x, int expected_size, const char* argument, con
   if (x.size() != expected_size)
     throw ArgumentError(std::string(function) + ": " + argument + " has size " + std::to_string(x.size()) +
                         ", expected " + std::to_string(expected_size));
+  // x_i · 0 is 0 for a finite x_i and NaN for ±inf or NaN: one branch-free pass (this check runs in every
+  // right-hand side), then the culprit's index only when one is not finite.
+  double zero_if_finite = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) zero_if_finite += x[i] * 0.0;
+  if (zero_if_finite == 0.0) return;
   for (Eigen::Index i = 0; i < x.size(); ++i)
     if (!std::isfinite(x[i]))
       throw ArgumentError(std::string(function) + ": " + argument + "[" + std::to_string(i) + "] is not finite");
