@@ -75,6 +75,10 @@ target_link_libraries(heeltoe_spatial PUBLIC Eigen3::Eigen)
 target_link_libraries(heeltoe_hybrid PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_include_directories(heeltoe_io PRIVATE ${urdfdom_INCLUDE_DIRS})
+# CVODE's block solver repeats the dense LU's arithmetic operation for operation (src/hybrid/
+# second_order_linear_solver.hpp): no fused multiply-adds there, even with HEELTOE_NATIVE.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/hybrid/second_order_linear_solver.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # Every public header compiles in its own layer: one translation unit per layer includes all of the layer's headers
 # through that layer's target only, so that a header that includes one of a higher layer fails the build even when no

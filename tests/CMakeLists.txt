@@ -15,6 +15,9 @@ foreach(source ${HEELTOE_TEST_SOURCES})
 endforeach()
 add_executable(heeltoe_tests main.cpp ${HEELTOE_TEST_SOURCES})
 target_link_libraries(heeltoe_tests PRIVATE heeltoe heeltoe_flags Catch2::Catch2)
+# test_second_order_linear_solver.cpp drives CVODE's linear solver through SUNDIALS' own objects.
+target_link_libraries(heeltoe_tests PRIVATE SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+  SUNDIALS::sunlinsoldense_shared)
 target_include_directories(heeltoe_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(heeltoe_tests PRIVATE HEELTOE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   HEELTOE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

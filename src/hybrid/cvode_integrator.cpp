@@ -11,6 +11,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "event_handling.hpp"
+#include "second_order_linear_solver.hpp"
 #include "heeltoe/core/error.hpp"
 
 namespace heeltoe {
@@ -148,7 +149,10 @@ SimulationResult simulate_cvode(HybridSystem& system, double t0, const std::vect
   check_flag(CVodeSetErrHandlerFn(s.memory, error_handler, &ctx), "CVodeSetErrHandlerFn");
   check_flag(CVodeSStolerances(s.memory, options.rtol, options.atol), "CVodeSStolerances");
   s.matrix = SUNDenseMatrix(n, n, s.context);
-  s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
+  // The Newton matrix by block elimination where q̇ = v, else by the dense LU (second_order_linear_solver.hpp).
+  s.solver = detail::make_second_order_linear_solver(s.y, s.context);
+  if (!s.matrix || !s.solver)
+    throw SolverError("simulate_cvode: the dense matrix or its linear solver could not be made");
   check_flag(CVodeSetLinearSolver(s.memory, s.solver, s.matrix), "CVodeSetLinearSolver");
   if (options.analytic_jacobian && system.provides_jacobian())
     check_flag(CVodeSetJacFn(s.memory, jacobian_callback), "CVodeSetJacFn");
