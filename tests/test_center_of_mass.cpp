@@ -66,3 +66,21 @@ TEST_CASE("a massless model has no centre of mass", "[center_of_mass]") {
   CHECK_THROWS_WITH(center_of_mass(model, data, model.neutral_configuration()),
                     Catch::Contains("center_of_mass") && Catch::Contains("no mass"));
 }
+
+TEST_CASE("the centre-of-mass velocity from kinematics already in Data is the full call's, bit for bit",
+          "[center_of_mass]") {
+  std::mt19937 rng(21);
+  for (Base base : test::all_bases) {
+    INFO(test::base_name(base) << " base");
+    const Model model = test::branching_tree(base);
+    Data data(model);
+    const VectorX q = random_configuration(model, rng), v = test::random_vector(model.nv(), rng, 2.0);
+    const Vector3 full = center_of_mass_velocity(model, data, q, v), com = data.com;
+    // Kinematics of another state first: the call reads what is in Data.
+    forward_kinematics(model, data, random_configuration(model, rng), test::random_vector(model.nv(), rng, 2.0));
+    CHECK(center_of_mass_velocity_from_kinematics(model, data) != full);
+    forward_kinematics(model, data, q, v);
+    CHECK(center_of_mass_velocity_from_kinematics(model, data) == full);
+    CHECK(data.com == com);
+  }
+}

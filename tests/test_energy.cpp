@@ -139,3 +139,20 @@ TEST_CASE("with gravity the linear momentum grows by m g t", "[energy]") {
   const Vector3 expected = h0.tail<3>() + model.total_mass() * model.gravity() * (steps * dt);
   CHECK(relative_error(Vector3(system.momentum(x).tail<3>()), expected) <= 1e-9);
 }
+
+TEST_CASE("the energies from kinematics already in Data are the full calls', bit for bit", "[energy]") {
+  std::mt19937 rng(22);
+  for (Base base : test::all_bases) {
+    INFO(test::base_name(base) << " base");
+    const Model model = test::branching_tree(base);
+    Data data(model);
+    const VectorX q = random_configuration(model, rng), v = test::random_vector(model.nv(), rng, 2.0);
+    const double kinetic = kinetic_energy(model, data, q, v), potential = potential_energy(model, data, q);
+    forward_kinematics(model, data, random_configuration(model, rng), test::random_vector(model.nv(), rng, 2.0));
+    CHECK(kinetic_energy_from_kinematics(model, data) != kinetic);
+    CHECK(potential_energy_from_kinematics(model, data) != potential);
+    forward_kinematics(model, data, q, v);
+    CHECK(kinetic_energy_from_kinematics(model, data) == kinetic);
+    CHECK(potential_energy_from_kinematics(model, data) == potential);
+  }
+}

@@ -79,3 +79,25 @@ TEST_CASE("projection names redundant contacts", "[contact]") {
     CHECK(std::string(e.what()).find("right_sole.toe") != std::string::npos);
   }
 }
+
+TEST_CASE("the constraint residual from kinematics already in Data is the full call's, bit for bit", "[contact]") {
+  const Model model = test::maeba_biped();
+  Data data(model);
+  const ContactSet set = test::maeba_contacts(model);
+  const Ground ground(0.02, 0.5);
+  std::mt19937 rng(23);
+  ContactModes modes = set.all_off();
+  modes[set.index("right_sole")] = ContactState::sticking(0.01);
+  modes[set.index("left_sole.heel")] = ContactState::sliding(1);
+  const VectorX q = test::maeba_standing(model, 0.5) + test::random_vector(model.nq(), rng, 0.02);
+  const VectorX v = test::random_vector(model.nv(), rng, 1.0);
+  const ConstraintResidual full = constraint_residual(model, data, set, modes, ground, q, v);
+  forward_kinematics(model, data, test::maeba_standing(model, 0.5));
+  CHECK(constraint_residual_from_kinematics(model, data, set, modes, ground, v).position != full.position);
+  forward_kinematics(model, data, q);
+  const ConstraintResidual reused = constraint_residual_from_kinematics(model, data, set, modes, ground, v);
+  CHECK(reused.position == full.position);
+  CHECK(reused.velocity == full.velocity);
+  CHECK_THROWS_WITH(constraint_residual_from_kinematics(model, data, set, modes, ground, VectorX::Zero(2)),
+                    Catch::Contains("constraint_residual_from_kinematics: v has size 2"));
+}

@@ -36,6 +36,10 @@ const Vector3& center_of_mass_velocity(const Model& model, Data& data, ConstVect
   check_vector(q, model.nq(), "q", "center_of_mass_velocity");
   check_vector(v, model.nv(), "v", "center_of_mass_velocity");
   forward_kinematics(model, data, q, v);
+  return center_of_mass_velocity_from_kinematics(model, data);
+}
+
+const Vector3& center_of_mass_velocity_from_kinematics(const Model& model, Data& data) {
   subtree_moments(model, data);
   // ċ = Σ m_b ċ_b / M, each body's centre moving with its twist.
   Vector3 momentum = Vector3::Zero();

@@ -9,6 +9,10 @@ double kinetic_energy(const Model& model, Data& data, ConstVectorRef q, ConstVec
   check_vector(q, model.nq(), "q", "kinetic_energy");
   check_vector(v, model.nv(), "v", "kinetic_energy");
   forward_kinematics(model, data, q, v);
+  return kinetic_energy_from_kinematics(model, data);
+}
+
+double kinetic_energy_from_kinematics(const Model& model, const Data& data) {
   double t = 0.0;
   for (int b = 1; b < model.nbodies(); ++b) t += model.body_inertia(b).kinetic_energy(data.body_velocity[b]);
   return t;
@@ -17,6 +21,10 @@ double kinetic_energy(const Model& model, Data& data, ConstVectorRef q, ConstVec
 double potential_energy(const Model& model, Data& data, ConstVectorRef q) {
   check_vector(q, model.nq(), "q", "potential_energy");
   forward_kinematics(model, data, q);
+  return potential_energy_from_kinematics(model, data);
+}
+
+double potential_energy_from_kinematics(const Model& model, const Data& data) {
   double e = 0.0;
   for (int b = 1; b < model.nbodies(); ++b) {
     const Inertia& in = model.body_inertia(b);

@@ -40,6 +40,14 @@ ConstraintResidual constraint_residual(const Model& model, Data& data, const Con
   check_vector(v, model.nv(), "v", "constraint_residual");
   contacts.check(modes, "constraint_residual");
   forward_kinematics(model, data, q);
+  return constraint_residual_from_kinematics(model, data, contacts, modes, ground, v);
+}
+
+ConstraintResidual constraint_residual_from_kinematics(const Model& model, const Data& data,
+                                                       const ContactSet& contacts, const ContactModes& modes,
+                                                       const Ground& ground, ConstVectorRef v) {
+  check_vector(v, model.nv(), "v", "constraint_residual_from_kinematics");
+  contacts.check(modes, "constraint_residual_from_kinematics");
   const detail::ConstraintRows rows = detail::constraint_rows(model, data, contacts, modes, ground);
   ConstraintResidual r;
   if (rows.size() == 0) return r;

@@ -247,12 +247,14 @@ ContactSample ContactSimulator::sample(double t, const double* x) {
   s.q = q_;
   s.v = v_;
   s.forces = dynamics_->forces();
-  center_of_mass_velocity(model_, *data_, q_, v_);
+  // One pass of kinematics for the centre of mass, the energies and the residuals.
+  forward_kinematics(model_, *data_, q_, v_);
+  center_of_mass_velocity_from_kinematics(model_, *data_);
   s.com = data_->com;
   s.com_velocity = data_->com_velocity;
-  s.kinetic = kinetic_energy(model_, *data_, q_, v_);
-  s.potential = potential_energy(model_, *data_, q_);
-  s.residual = constraint_residual(model_, *data_, contacts_, modes_, ground_, q_, v_);
+  s.kinetic = kinetic_energy_from_kinematics(model_, *data_);
+  s.potential = potential_energy_from_kinematics(model_, *data_);
+  s.residual = constraint_residual_from_kinematics(model_, *data_, contacts_, modes_, ground_, v_);
   // The kinematics in data_ are now those of the calls above, no longer those of the solve.
   solved_kinematics_ = false;
   return s;

@@ -31,6 +31,10 @@ struct ProjectionOptions {
 ConstraintResidual constraint_residual(const Model& model, Data& data, const ContactSet& contacts,
                                        const ContactModes& modes, const Ground& ground, ConstVectorRef q,
                                        ConstVectorRef v);
+// The same from the placements of a forward_kinematics at q already in `data`.
+ConstraintResidual constraint_residual_from_kinematics(const Model& model, const Data& data,
+                                                       const ContactSet& contacts, const ContactModes& modes,
+                                                       const Ground& ground, ConstVectorRef v);
 
 // Projects q and then v onto the active constraints (in place) and returns the residuals afterwards. Throws
 // SolverError naming the contacts if the rows are dependent or Newton does not converge.
