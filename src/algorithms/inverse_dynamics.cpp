@@ -29,9 +29,10 @@ void newton_euler(const Model& model, Data& data, const double* q, const double*
       g_body.noalias() = data.body_placement[b].rotation.transpose() * g;
     }
     const Inertia& inertia = model.body_inertia(b);
-    // Twist and acceleration as locals, stored once (RBDA Eq. 5.7–5.8 with c_J = 0).
+    // Twist and acceleration as locals, stored once (RBDA Eq. 5.7–5.8 with c_J = 0). Without v and a (gravity
+    // alone) every body's acceleration is zero: the parent's is not carried down.
     Vector6 vb = Vector6::Zero();
-    Vector6 ab = x.act_motion_inverse(data.body_acceleration[p]);
+    Vector6 ab = v || a ? x.act_motion_inverse(data.body_acceleration[p]) : Vector6::Zero();
     if (v) {
       const Vector6 sv = joint_motion(model, b, v + iv);
       vb = x.act_motion_inverse(data.body_velocity[p]) + sv;
