@@ -420,3 +420,28 @@ TEST_CASE("contact kinematics: gaps, slip velocity and sole pitch", "[contact]")
   CHECK((k.velocity - expected).norm() < 1e-12);
   CHECK(k.slip_velocity == Approx(expected.x()));
 }
+
+TEST_CASE_METHOD(BipedOnItsContacts, "the KKT solve from a controller's kinematics is the full solve, bit for bit",
+                 "[contact]") {
+  const Ground ground(0.0, 0.5);
+  std::mt19937 rng(32);
+  ContactModes modes = set.all_off();
+  modes[set.index("right_sole")] = ContactState::sticking(0.0);
+  modes[set.index("left_sole.heel")] = ContactState::sliding(1);
+  ConstrainedDynamics other{model, set};
+  Data other_data{model};
+  for (int trial = 0; trial < 5; ++trial) {
+    const VectorX q = test::maeba_standing(model, 0.5) + test::random_vector(model.nq(), rng, 0.02);
+    const VectorX v = test::random_vector(model.nv(), rng, 1.0), tau = test::random_vector(model.nv(), rng, 5.0);
+    const VectorX full = solver.solve(data, q, v, tau, modes, ground);
+    // A new q, then the same q again (the kept factor of M): placements from a forward kinematics at q.
+    forward_kinematics(model, other_data, q, v);
+    CHECK(other.solve_from_kinematics(other_data, q, v, tau, modes, ground) == full);
+    forward_kinematics(model, other_data, q);
+    CHECK(other.solve_from_kinematics(other_data, q, v, tau, modes, ground) == full);
+    CHECK(other.force(set.index("right_sole")).heel == solver.force(set.index("right_sole")).heel);
+    // Stale placements give another answer: the solve reads them.
+    forward_kinematics(model, other_data, test::maeba_standing(model, 0.3));
+    CHECK(other.solve_from_kinematics(other_data, q, v, tau, modes, ground) != full);
+  }
+}

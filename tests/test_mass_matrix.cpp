@@ -42,3 +42,18 @@ TEST_CASE("RNEA, CRBA and ABA agree on a tree of ±x, ±y, ±z joints", "[dynami
     }
   }
 }
+
+TEST_CASE("crba from the placements already in Data is crba, bit for bit", "[dynamics]") {
+  std::mt19937 rng(31);
+  for (Base base : {Base::Fixed, Base::Planar, Base::Floating}) {
+    const Model model = test::branching_tree(base);
+    Data data(model);
+    const VectorX q = random_configuration(model, rng);
+    const MatrixX full = crba(model, data, q);
+    // Placements of another configuration: the call reads what is in Data.
+    forward_kinematics(model, data, random_configuration(model, rng));
+    CHECK(crba_from_kinematics(model, data) != full);
+    forward_kinematics(model, data, q);
+    CHECK(crba_from_kinematics(model, data) == full);
+  }
+}

@@ -14,16 +14,20 @@ namespace heeltoe {
 
 const MatrixX& crba(const Model& model, Data& data, ConstVectorRef q) {
   check_vector(q, model.nq(), "q", "crba");
-  const int nb = model.nbodies();
-  MatrixX& mass = data.mass_matrix;
-  auto& force = data.crba_force;
-  // Entries between joints on different branches are zero from Data's construction and never written here.
   // Placements.
-  for (int b = 1; b < nb; ++b) {
+  for (int b = 1; b < model.nbodies(); ++b) {
     joint_transform(model, b, q.data() + model.q_index(b), data.joint_transform[b]);
     compose_body_placement(model, b, data.body_placement[model.parent(b)], data.joint_transform[b],
                            data.body_placement[b]);
   }
+  return crba_from_kinematics(model, data);
+}
+
+const MatrixX& crba_from_kinematics(const Model& model, Data& data) {
+  const int nb = model.nbodies();
+  MatrixX& mass = data.mass_matrix;
+  auto& force = data.crba_force;
+  // Entries between joints on different branches are zero from Data's construction and never written here.
   // Each body's own inertia in the common frame C: world axes, origin at body 1's origin.
   const Vector3 origin = nb > 1 ? data.body_placement[1].translation : Vector3::Zero();
   for (int b = 1; b < nb; ++b) {

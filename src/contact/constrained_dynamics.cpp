@@ -92,6 +92,18 @@ void ConstrainedDynamics::assemble_rows(const Data& data, ConstVectorRef v, cons
 const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
                                           const ContactModes& modes, const Ground& ground,
                                           const DriftControl& drift) {
+  return solve_with(false, data, q, v, tau, modes, ground, drift);
+}
+
+const VectorX& ConstrainedDynamics::solve_from_kinematics(Data& data, ConstVectorRef q, ConstVectorRef v,
+                                                          ConstVectorRef tau, const ContactModes& modes,
+                                                          const Ground& ground, const DriftControl& drift) {
+  return solve_with(true, data, q, v, tau, modes, ground, drift);
+}
+
+const VectorX& ConstrainedDynamics::solve_with(bool placements_given, Data& data, ConstVectorRef q, ConstVectorRef v,
+                                               ConstVectorRef tau, const ContactModes& modes, const Ground& ground,
+                                               const DriftControl& drift) {
   const int nv = model_.nv();
   check_vector(q, model_.nq(), "q", "ConstrainedDynamics::solve");
   check_vector(v, nv, "v", "ConstrainedDynamics::solve");
@@ -100,13 +112,14 @@ const VectorX& ConstrainedDynamics::solve(Data& data, ConstVectorRef q, ConstVec
 
   // Joint-space terms: M (CRBA) and its Cholesky factor, h = C q̇ + g (RNEA at q̈ = 0 on the placements; it leaves
   // the twists), D q̇. M depends on q alone: at the q of the last factor, bit for bit (a difference Jacobian's
-  // velocity columns, trial modes at one state), only the placements are computed again.
+  // velocity columns, trial modes at one state), only the placements are computed again (unless given).
   if (factored_ && std::memcmp(q.data(), factored_q_.data(), sizeof(double) * factored_q_.size()) == 0) {
-    forward_kinematics(model_, data, q);
+    if (!placements_given) forward_kinematics(model_, data, q);
     data.mass_matrix = factored_mass_;
   } else {
     factored_ = false;
-    crba(model_, data, q);
+    if (placements_given) crba_from_kinematics(model_, data);
+    else crba(model_, data, q);
     if (!mass_factor_.compute(data.mass_matrix))
       throw SolverError("ConstrainedDynamics::solve: the mass matrix of model '" + model_.name() +
                         "' is not positive definite (a body without inertia on a free coordinate?)");

@@ -130,7 +130,11 @@ void ContactSimulator::solve(double t, const double* x, const ContactModes& mode
   controller_.torque(t, q_, v_, sensors(), *data_, tau_);
   // A sliding spatial contact's friction opposes its slip velocity at this state (with_current_slip).
   const ContactModes& solved = spatial_sliding_possible_ ? with_current_slip(modes) : modes;
-  dynamics_->solve(*data_, q_, v_, tau_, solved, ground_, options_.drift);
+  // A controller that leaves its forward kinematics at q in data_ spares the solve its placements.
+  if (controller_.leaves_kinematics())
+    dynamics_->solve_from_kinematics(*data_, q_, v_, tau_, solved, ground_, options_.drift);
+  else
+    dynamics_->solve(*data_, q_, v_, tau_, solved, ground_, options_.drift);
   ++solves_;
 }
 

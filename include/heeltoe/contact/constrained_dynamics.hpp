@@ -111,6 +111,11 @@ class ConstrainedDynamics {
   // active rows are singular (naming the contacts) or more than kMaxActiveRows.
   const VectorX& solve(Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau, const ContactModes& modes,
                        const Ground& ground, const DriftControl& drift = DriftControl());
+  // The same, bit for bit, when `data` already holds the placements and joint transforms of a forward_kinematics at
+  // q (a controller's, Controller::leaves_kinematics): they are not computed again.
+  const VectorX& solve_from_kinematics(Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
+                                       const ContactModes& modes, const Ground& ground,
+                                       const DriftControl& drift = DriftControl());
 
   // Results of the last solve.
   const VectorX& acceleration() const { return acceleration_; }                 // q̈ (nv)
@@ -138,6 +143,9 @@ class ConstrainedDynamics {
   const ContactSet& contacts() const { return contacts_; }
 
  private:
+  // solve() and solve_from_kinematics(): the placements computed here, or taken from `data`.
+  const VectorX& solve_with(bool placements_given, Data& data, ConstVectorRef q, ConstVectorRef v, ConstVectorRef tau,
+                            const ContactModes& modes, const Ground& ground, const DriftControl& drift);
   void assemble_rows(const Data& data, ConstVectorRef v, const ContactModes& modes, const Ground& ground,
                      const DriftControl& drift);
   // The Schur complement of M for the m ≥ 1 active rows, leaving A, the multipliers and q̈: with dense columns

@@ -32,6 +32,8 @@ class BipedGaitController final : public Controller {
 
   void torque(double t, ConstVectorRef q, ConstVectorRef v, const ContactSensors& sensors, Data& workspace,
               Eigen::Ref<VectorX> tau) override;
+  // Both laws run forward kinematics at (q, v) or q and read only those (tests/test_biped_gait_controller.cpp).
+  bool leaves_kinematics() const override { return true; }
   void start(double t, ConstVectorRef q, ConstVectorRef v, const ContactSensors& sensors) override;
   void on_event(double t, ConstVectorRef q, ConstVectorRef v, const ContactSensors& sensors) override;
 

@@ -31,6 +31,11 @@ class Controller {
   // the controller may use for its kinematics; the simulator overwrites it afterwards. Smooth, allocation-free.
   virtual void torque(double t, ConstVectorRef q, ConstVectorRef v, const ContactSensors& sensors, Data& workspace,
                       Eigen::Ref<VectorX> tau) = 0;
+  // True when every torque() call leaves `workspace` holding the placements and joint transforms of a
+  // forward_kinematics at the q it was given (its law computes them there, and no kinematics at another state):
+  // the simulator's KKT solve then takes them from the workspace instead of computing them again. The default
+  // promises nothing.
+  virtual bool leaves_kinematics() const { return false; }
   // The hooks, the only places where the controller's discrete state may change.
   virtual void start(double /*t*/, ConstVectorRef /*q*/, ConstVectorRef /*v*/, const ContactSensors& /*sensors*/) {}
   virtual void on_event(double /*t*/, ConstVectorRef /*q*/, ConstVectorRef /*v*/, const ContactSensors& /*sensors*/) {}
