@@ -73,7 +73,7 @@ StepRun run_plan(const Model& model, const ToeBipedFeet& feet, const Ground& gro
   ContactSimulator sim(model, feet.set, ground, {}, controller, ContactSimulatorOptions::from(io, drift, false));
   StepRun run;
   io.on_sample = [&](double t, const double* x, SampleKind) { run.samples.push_back(sim.sample(t, x)); };
-  // HEELTOE_DEBUG_STEPS=1 traces each event as it happens (the hidden step's chattering never ends the run).
+  // HEELTOE_DEBUG_STEPS=1 traces each event as it happens, with the witnesses that fired.
   if (std::getenv("HEELTOE_DEBUG_STEPS"))
     io.on_event = [&](const Event& e) {
       std::fprintf(stderr, "event %.6f [%s] -> %s\n", e.time, e.condition.c_str(), sim.mode_name().c_str());
@@ -185,10 +185,10 @@ TEST_CASE("the toe biped lifts its right foot at the planned lift and swings it 
   CHECK(run.com_error < 1e-2);
 }
 
-// Hidden (the engine stops it, docs/toe_walking.md "One step"): the whole step. Run it with
-// heeltoe_tests "[!hide][footsteps]" or by its name.
+// The whole step (docs/toe_walking.md "One step"), with the plan's soft touchdown (the ankle's end 0.5 mm below the
+// ground; at 1 mm or 2 mm the landing's impact releases the stance foot: the docs' "landing").
 TEST_CASE("the toe biped takes one step forward: the right foot lifts and lands through the simulator's witnesses "
-          "and the robot stands after it", "[.][hybrid][spatial][simulator][footsteps][toe_biped]") {
+          "and the robot stands after it", "[hybrid][spatial][simulator][footsteps][toe_biped]") {
   const OneStep one;
   const Model& model = one.model;
   const ToeBipedFeet& feet = one.feet;

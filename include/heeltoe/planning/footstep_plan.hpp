@@ -36,7 +36,7 @@ struct FootstepTiming {
   double single_support = 0.6;   // T_ss (s)
   double settle = 2.0;           // s of double support after the last step
   double lift_height = 0.02;     // h: the swing ankle's bump (m)
-  double landing_depth = 0.002;  // the swing ankle's end below the ground (m)
+  double landing_depth = 0.0005; // the swing ankle's end below the ground (m): a soft touchdown (docs/toe_walking.md)
   double zmp_lead = 0.1;         // the ZMP leaves the stance ankle this long before the landing (s)
   double landing_lead = 0.05;    // the landing foot's weight is 1 from this long before the landing (s)
   double weight_floor = 0.1;     // the lifting foot's weight goes on to −weight_floor (1)
