@@ -51,17 +51,11 @@ void ContactInverseDynamics::set_wrench_limits(const SoleWrenchLimits& limits) {
   limits_ = limits;
 }
 
-bool ContactInverseDynamics::limit_wrenches(const Data& data, const Ground& ground) {
+bool ContactInverseDynamics::limit_wrenches(const Data& data, const Ground& ground, double mean_normal) {
   const ContactSet& contacts = rows_solver_.contacts();
   bool moved = false;
-  // The mean normal force of the active contacts: a fully loaded sole presses with at least its share of it.
-  double total_normal = 0.0;
-  int active = 0;
-  for (int r = 0; r < rows_; ++r) {
-    if (rows_solver_.row_kind(r) == RowKind::Normal) total_normal += multipliers_[r];
-    if (r == 0 || rows_solver_.row_contact(r - 1) != rows_solver_.row_contact(r)) ++active;
-  }
-  const double floor = limits_.min_load_share * std::max(total_normal, 0.0) / std::max(active, 1);
+  // A fully loaded sole presses with at least its share of the active contacts' mean normal force.
+  const double floor = limits_.min_load_share * std::max(mean_normal, 0.0);
   for (int r0 = 0, r1 = 0; r0 < rows_; r0 = r1) {
     const int index = rows_solver_.row_contact(r0);
     for (r1 = r0; r1 < rows_ && rows_solver_.row_contact(r1) == index; ++r1) {
@@ -107,9 +101,11 @@ void ContactInverseDynamics::balance_base(const Data& data) {
   // Only the base and the joints that support an active contact move: a limb off the ground (a toe in the air, the
   // torso, the swing leg) keeps its asked acceleration.
   std::fill(on_path_.begin(), on_path_.end(), 0);
-  for (int r = 0; r < m; ++r)
+  for (int r = 0; r < m; ++r) {
+    if (r > 0 && rows_solver_.row_contact(r) == rows_solver_.row_contact(r - 1)) continue;   // one walk per contact
     for (int j = rows_solver_.contacts()[rows_solver_.row_contact(r)].body; j > 0; j = model_.parent(j))
       for (int col = model_.v_index(j); col < model_.v_index(j) + model_.joint_nv(j); ++col) on_path_[col] = 1;
+  }
   for (int col = 0; col < model_.nv(); ++col)
     if (!on_path_[col]) stack_.col(col).head(k).setZero();
   stack_gram_.resize(k, k);
@@ -205,7 +201,7 @@ const VectorX& ContactInverseDynamics::torque(Data& data, ConstVectorRef q, Cons
       multipliers_.head(m) += unloading_multipliers_.head(m);
     }
     // Each sole's wrench into its admissible set; the base then balances the clamped wrenches.
-    clamped_ = limits_.active && limit_wrenches(data, ground);
+    clamped_ = limits_.active && limit_wrenches(data, ground, total_normal / contacts);
     if (clamped_) balance_base(data);
     base_force_.noalias() -= jacobian.transpose() * multipliers_;
   }

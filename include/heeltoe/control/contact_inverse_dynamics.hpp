@@ -93,8 +93,9 @@ class ContactInverseDynamics {
   // One weighted least-norm split of a base wrench (6, base coordinates) over the active rows (all, or the loaded
   // contacts') into multipliers_.
   void least_norm_split(bool loaded_only, const Vector6& base_need);
-  // The split's sticking sole wrenches clamped to the limits (data: kinematics at q); whether any moved.
-  bool limit_wrenches(const Data& data, const Ground& ground);
+  // The split's sticking sole wrenches clamped to the limits (data: kinematics at q; mean_normal: the active
+  // contacts' mean normal force, N); whether any moved.
+  bool limit_wrenches(const Data& data, const Ground& ground, double mean_normal);
   // q̈ and M q̈ + h + D q̇ moved so that the base's rows balance the clamped wrenches, the contacts still held.
   void balance_base(const Data& data);
 
